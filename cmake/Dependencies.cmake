@@ -25,6 +25,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)      # hdf5::hdf5
 find_package(yaml-cpp REQUIRED CONFIG)        # target: yaml-cpp
 find_package(CLI11 REQUIRED CONFIG)           # CLI11::CLI11 (costly header: include it in main files only)
 find_package(spdlog REQUIRED CONFIG)          # spdlog::spdlog
+find_package(nlohmann_json 3 REQUIRED CONFIG) # nlohmann_json::nlohmann_json (the --json summaries)
 find_package(Threads REQUIRED)
 
 if(COSIM_BUILD_TESTS)

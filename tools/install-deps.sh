@@ -10,7 +10,7 @@ packages=(
   libzmq3-dev cppzmq-dev
   libprotobuf-dev protobuf-compiler
   libhdf5-dev hdf5-tools
-  libyaml-cpp-dev libcli11-dev libspdlog-dev
+  libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-h5py python3-matplotlib python3-numpy
 )
