@@ -11,6 +11,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Every executable in build/bin: the coupler finds `dem` and `fluid` next to itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 
 option(COSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(COSIM_BUILD_BENCHMARKS "Build the Google Benchmark cases in bench/" ON)
