@@ -1,1 +1,10 @@
-# (to be written)
+# cosim::fluid_mesh — pore-space meshing (CGAL), quality report, mesh motion (ALE), re-meshing, field transfer.
+# CGAL is PRIVATE (it adds -frounding-math) and confined to src/mesher.cpp, the one costly translation unit.
+add_library(cosim_fluid_mesh
+  src/mesher.cpp
+  src/quality.cpp)
+add_library(cosim::fluid_mesh ALIAS cosim_fluid_mesh)
+target_include_directories(cosim_fluid_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(cosim_fluid_mesh
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL cosim::options)
