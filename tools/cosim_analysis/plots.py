@@ -1,0 +1,93 @@
+"""PNG plots of the measurements (matplotlib, no display needed)."""
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
+
+
+def centre_of_mass(curves: dict, path, zoom_after: float | None = None):
+    """Figs. 5, 9-11: scaled centre of mass against time, one curve per run, and a zoomed lower panel."""
+    fig, axes = plt.subplots(2 if zoom_after is not None else 1, 1, figsize=(7, 6 if zoom_after else 3.5),
+                             squeeze=False)
+    for label, (t, y) in curves.items():
+        axes[0, 0].plot(t, y, label=label, lw=1)
+    axes[0, 0].set_xlabel("t [s]")
+    axes[0, 0].set_ylabel("centre of mass (scaled)")
+    axes[0, 0].legend()
+    if zoom_after is not None:
+        for label, (t, y) in curves.items():
+            keep = t >= zoom_after
+            axes[1, 0].plot(t[keep], y[keep], label=label, lw=1)
+        axes[1, 0].set_xlabel("t [s]")
+        axes[1, 0].set_ylabel("zoom")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def shock_front(fronts: dict, path):
+    """Fig. 8: height of the most displaced particle per step, with the fitted front."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for (label, front), marker in zip(fronts.items(), ["*", "o", "s", "^"]):
+        ax.plot(front.times * 1e3, front.heights * 1e3, marker, ms=3, ls="none", label=label)
+        if np.isfinite(front.speed):
+            ax.plot(front.times * 1e3, (front.fit_intercept + front.speed * front.times) * 1e3, "--", lw=1,
+                    label=f"{label}: {front.speed:.2f} m/s")
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("height [mm]")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def pulse_acceleration(accels: dict, g: float, path):
+    """Fig. 7: acceleration of a lowest-layer particle during a pulse, in units of g."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for label, acc in accels.items():
+        ax.plot(acc.times * 1e3, acc.accel_y / g, lw=1,
+                label=f"{label}: Γ̄={acc.gamma_mean:.1f}, Γmax={acc.gamma_max:.1f}")
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("a / g")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def friction_energy(mu, energy, fit, path):
+    """Fig. 6: final potential energy against μ, double logarithmic, with the power-law fit."""
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.loglog(mu, energy, "o", mfc="none")
+    m = np.geomspace(min(x for x in mu if x > 0), max(mu), 50)
+    ax.loglog(m, fit.prefactor * m ** fit.exponent, "-", label=f"{fit.prefactor:.4g}·μ^{fit.exponent:.3f}")
+    ax.set_xlabel("μ")
+    ax.set_ylabel("final potential energy [J/m]")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def snapshot(run, frame: int, path, box=None):
+    """The packing at one frame, particles coloured by speed; the pore mesh underneath when stored."""
+    fig, ax = plt.subplots(figsize=(5, 6))
+    nodes = run.extra.get("/fluid/mesh/nodes")
+    tris = run.extra.get("/fluid/mesh/triangles")
+    if nodes is not None and tris is not None and nodes.ndim == 2:
+        ax.triplot(nodes[:, 0], nodes[:, 1], tris[:, :3], lw=0.2, color="0.6")
+    polys = [run.world_polygon(frame, i) for i in range(run.particle_count)]
+    speed = np.linalg.norm(run.velocity[frame], axis=1)
+    pc = PolyCollection(polys, array=speed, cmap="viridis", edgecolor="k", linewidth=0.3)
+    ax.add_collection(pc)
+    fig.colorbar(pc, ax=ax, label="|v| [m/s]")
+    if box:
+        ax.plot([0, 0, box[0], box[0]], [box[1], 0, 0, box[1]], "k-", lw=1)
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.set_title(f"t = {run.frame_time[frame]:.4f} s")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

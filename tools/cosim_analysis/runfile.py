@@ -1,0 +1,86 @@
+"""Reading a run file: the minimal contract of docs/output.md into numpy arrays, plus the resolved scenario."""
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import h5py
+import numpy as np
+import yaml
+
+
+class RunFileError(RuntimeError):
+    """A run file that is missing, not HDF5, or lacks a dataset of the contract."""
+
+
+@dataclass
+class Run:
+    path: Path
+    scenario: dict                      # the resolved scenario (YAML stored in /scenario)
+    series_time: np.ndarray             # (n,) s
+    com: np.ndarray                     # (n, 2) m
+    kinetic_energy: np.ndarray          # (n,) J/m
+    potential_energy: np.ndarray        # (n,) J/m
+    frame_time: np.ndarray              # (f,) s
+    position: np.ndarray                # (f, N, 2) m
+    angle: np.ndarray                   # (f, N) rad
+    velocity: np.ndarray                # (f, N, 2) m/s
+    vertices: np.ndarray                # (M, 2) body frame, m
+    offsets: np.ndarray                 # (N + 1,)
+    mass: np.ndarray                    # (N,) kg/m
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def particle_count(self) -> int:
+        return len(self.mass)
+
+    def body_polygon(self, i: int) -> np.ndarray:
+        return self.vertices[self.offsets[i]:self.offsets[i + 1]]
+
+    def world_polygon(self, frame: int, i: int) -> np.ndarray:
+        c, s = np.cos(self.angle[frame, i]), np.sin(self.angle[frame, i])
+        rot = np.array([[c, -s], [s, c]])
+        return self.body_polygon(i) @ rot.T + self.position[frame, i]
+
+    def material(self, key: str, default=None):
+        return self.scenario.get("material", {}).get(key, default)
+
+
+def _dataset(f: h5py.File, name: str, path: Path) -> np.ndarray:
+    if name not in f:
+        raise RunFileError(f"{path}: missing dataset {name} (see docs/output.md)")
+    return f[name][()]
+
+
+def read_run(path) -> Run:
+    path = Path(path)
+    if not path.exists():
+        raise RunFileError(f"{path}: no such file")
+    try:
+        f = h5py.File(path, "r")
+    except OSError as e:
+        raise RunFileError(f"{path}: not a readable HDF5 file ({e})") from e
+    with f:
+        text = _dataset(f, "/scenario", path)
+        if isinstance(text, bytes):
+            text = text.decode()
+        elif isinstance(text, np.ndarray):
+            text = b"".join(text.tolist()).decode() if text.dtype.kind == "S" else str(text)
+        scenario = yaml.safe_load(text) or {}
+        run = Run(
+            path=path,
+            scenario=scenario,
+            series_time=_dataset(f, "/series/time", path),
+            com=_dataset(f, "/series/com", path),
+            kinetic_energy=_dataset(f, "/series/kinetic_energy", path),
+            potential_energy=_dataset(f, "/series/potential_energy", path),
+            frame_time=_dataset(f, "/frames/time", path),
+            position=_dataset(f, "/frames/position", path),
+            angle=_dataset(f, "/frames/angle", path),
+            velocity=_dataset(f, "/frames/velocity", path),
+            vertices=_dataset(f, "/particles/vertices", path),
+            offsets=_dataset(f, "/particles/offsets", path).astype(np.int64),
+            mass=_dataset(f, "/particles/mass", path),
+        )
+        for name in ("/fluid/mesh/nodes", "/fluid/mesh/triangles"):
+            if name in f:
+                run.extra[name] = f[name][()]
+    return run
