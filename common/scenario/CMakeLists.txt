@@ -1,1 +1,9 @@
-# (to be written)
+# cosim::scenario — scenario files (YAML) into validated, typed structs; --set key.path=value overrides.
+add_library(cosim_scenario
+  src/enums.cpp
+  src/loader.cpp)
+add_library(cosim::scenario ALIAS cosim_scenario)
+target_include_directories(cosim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cosim_scenario
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp cosim::options)
