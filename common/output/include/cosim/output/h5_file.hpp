@@ -1,0 +1,178 @@
+#pragma once
+// A small RAII layer over the HDF5 C API: one file handle (H5File) and one chunked, extendible dataset
+// (AppendableDataset). Everything the run files need and nothing more; HDF5 itself stays out of the headers.
+//
+// Paths are absolute HDF5 paths ("/fluid/force"); groups on the way are created on demand.
+// Crash safety (see docs/output.md): files are written with the v2 superblock (no "open for write" flag that a
+// killed writer would leave set), metadata-cache evictions are disabled so the library writes metadata only when
+// flush() is called, and freed file space is never reused. Hence the bytes on disk between two flushes are the
+// state of the last flush plus raw data in space no flushed metadata refers to: a process killed by SIGKILL at any
+// moment leaves a file that h5dump and h5py open, holding everything written before the last completed flush().
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cosim::output {
+
+// Every user-facing output problem: the message starts with the file path ("run.h5: ...").
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class OverwritePolicy {
+  kRefuse,     // an existing file is an error and is left untouched (the default of every executable)
+  kOverwrite,  // --force: an existing file is replaced
+};
+
+enum class ElementType { kFloat64, kInt64 };
+
+// Dataset and row shapes, outermost dimension first. An empty shape is a scalar.
+using Shape = std::vector<std::size_t>;
+
+// Number of elements of a shape (1 for a scalar).
+std::size_t element_count(const Shape& shape);
+
+namespace detail {
+// Owner of one HDF5 identifier; closes it with the matching H5*close on destruction. Move-only.
+class Handle {
+ public:
+  using Closer = int (*)(std::int64_t);
+  Handle() = default;
+  Handle(std::int64_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(Handle&& other) noexcept;
+  Handle& operator=(Handle&& other) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle();
+  std::int64_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  void reset();
+
+ private:
+  std::int64_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+}  // namespace detail
+
+struct AppendOptions {
+  // Target chunk size in bytes; the rows per chunk follow from the row size (at least one row per chunk).
+  std::size_t chunk_bytes = 64 * 1024;
+  // gzip level 1..9, 0 = off (the default: speed first).
+  int deflate_level = 0;
+};
+
+// A dataset of shape (rows, row_shape...) whose first dimension is unlimited: one append() adds whole rows.
+// The rows become durable at the next H5File::flush() (or AppendableDataset::flush()).
+class AppendableDataset {
+ public:
+  AppendableDataset(AppendableDataset&&) noexcept = default;
+  AppendableDataset& operator=(AppendableDataset&&) noexcept = default;
+  ~AppendableDataset() = default;
+
+  // Appends values.size() / row_size() whole rows; values.size() must be a non-zero multiple of row_size()
+  // and the element type must match the dataset's.
+  void append(std::span<const double> values);
+  void append(std::span<const std::int64_t> values);
+
+  std::size_t rows() const { return rows_; }
+  const Shape& row_shape() const { return row_shape_; }
+  std::size_t row_size() const { return row_size_; }  // elements per row
+  ElementType type() const { return type_; }
+  const std::string& path() const { return path_; }  // HDF5 path inside the file
+  std::size_t rows_per_chunk() const { return rows_per_chunk_; }
+
+ private:
+  friend class H5File;
+  AppendableDataset(detail::Handle dataset, std::string file_name, std::string path, ElementType type,
+                    Shape row_shape, std::size_t rows_per_chunk);
+  void append_raw(const void* values, std::size_t count, ElementType type);
+
+  detail::Handle dataset_;
+  std::string file_name_;  // for error messages
+  std::string path_;
+  ElementType type_;
+  Shape row_shape_;
+  std::size_t row_size_;
+  std::size_t rows_per_chunk_;
+  std::size_t rows_ = 0;
+};
+
+// One open HDF5 file. Move-only; closing happens in the destructor (or close()). Datasets created from the file
+// keep it alive inside the HDF5 library until they are destroyed too.
+class H5File {
+ public:
+  // Creates a new file for writing. With kRefuse an existing path is an OutputError naming the file, and the
+  // existing file is not touched.
+  static H5File create(const std::filesystem::path& path, OverwritePolicy policy);
+  // Opens an existing file read-only. Errors: "<path>: no such file", "<path>: not an HDF5 file",
+  // "<path>: cannot open HDF5 file (truncated or damaged): ...".
+  static H5File open_read(const std::filesystem::path& path);
+
+  H5File(H5File&&) noexcept = default;
+  H5File& operator=(H5File&&) noexcept = default;
+  ~H5File();
+
+  const std::filesystem::path& path() const { return path_; }
+  bool writable() const { return writable_; }
+
+  // Makes every write so far durable against a killed process (H5Fflush, global scope).
+  void flush();
+  // Flushes and closes; further use is an error. Called by the destructor.
+  void close();
+
+  // --- structure ---
+  void create_group(std::string_view path);  // with every missing parent; existing groups are fine
+  bool exists(std::string_view path) const;  // a group or dataset at path (parents need not exist)
+  bool is_dataset(std::string_view path) const;
+  std::vector<std::string> children(std::string_view group_path) const;  // link names, sorted
+
+  // --- attributes on the group or dataset at object_path ("/" is the root); an existing one is replaced ---
+  void set_attribute(std::string_view object_path, std::string_view name, std::string_view value);
+  void set_attribute(std::string_view object_path, std::string_view name, const char* value) {
+    set_attribute(object_path, name, std::string_view(value));
+  }
+  void set_attribute(std::string_view object_path, std::string_view name, double value);
+  void set_attribute(std::string_view object_path, std::string_view name, std::int64_t value);
+  bool has_attribute(std::string_view object_path, std::string_view name) const;
+  std::string string_attribute(std::string_view object_path, std::string_view name) const;
+  double double_attribute(std::string_view object_path, std::string_view name) const;
+  std::int64_t int64_attribute(std::string_view object_path, std::string_view name) const;
+
+  // --- fixed datasets (row-major data; data.size() must equal element_count(shape)) ---
+  void write_dataset(std::string_view path, std::span<const double> data, const Shape& shape);
+  void write_dataset(std::string_view path, std::span<const std::int64_t> data, const Shape& shape);
+  void write_string_dataset(std::string_view path, std::string_view text);  // scalar, UTF-8
+
+  // --- readers (any dataset: fixed or appendable); a missing dataset is "<file>: missing dataset <path>" ---
+  Shape dataset_shape(std::string_view path) const;
+  ElementType dataset_type(std::string_view path) const;  // integer datasets read as kInt64, floats as kFloat64
+  std::vector<double> read_doubles(std::string_view path) const;
+  std::vector<std::int64_t> read_int64s(std::string_view path) const;
+  // Rows [first_row, first_row + row_count) along the first dimension.
+  std::vector<double> read_double_rows(std::string_view path, std::size_t first_row, std::size_t row_count) const;
+  std::vector<std::int64_t> read_int64_rows(std::string_view path, std::size_t first_row,
+                                            std::size_t row_count) const;
+  std::string read_string_dataset(std::string_view path) const;
+
+  // --- appendable datasets (writable files only) ---
+  AppendableDataset create_appendable(std::string_view path, ElementType type, const Shape& row_shape,
+                                      const AppendOptions& options = {});
+
+ private:
+  H5File(detail::Handle file, std::filesystem::path path, bool writable);
+  std::int64_t id() const;
+  std::string where(std::string_view what) const;  // "<file>: <what>"
+
+  detail::Handle file_;
+  std::filesystem::path path_;
+  bool writable_ = false;
+};
+
+}  // namespace cosim::output
