@@ -1,1 +1,4 @@
-# (to be written)
+cosim_add_test(NAME test_geometry
+  SOURCES test_polygon.cpp test_intersection.cpp
+  LIBS cosim::geometry
+  LABELS unit TIMEOUT 60)

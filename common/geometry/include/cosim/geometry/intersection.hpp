@@ -1,0 +1,48 @@
+#pragma once
+// Intersections of convex polygons: clipping by a half plane and the overlap of two convex polygons
+// (Sutherland–Hodgman, O(n·m)), with the outline crossing points the DEM contact needs (paper Fig. 2).
+//
+// Two APIs on the same kernel: the std::vector one for general use, and `overlap_of` / `half_plane_overlap`
+// on fixed-capacity buffers (no heap allocation) for the DEM hot path.
+
+#include "cosim/geometry/polygon.hpp"
+
+#include <boost/container/static_vector.hpp>
+
+namespace cosim::geometry {
+
+/// Largest vertex count of a polygon passed to the allocation-free kernels (`overlap_of`,
+/// `half_plane_overlap`); the std::vector API has no limit.
+inline constexpr std::size_t kMaxVertices = 32;
+/// A polygon of at most 2·kMaxVertices vertices (an overlap of two kMaxVertices-gons) stored inline.
+using SmallPolygon = boost::container::static_vector<Vec2, 2 * kMaxVertices>;
+
+/// The part of `polygon` (convex, CCW) on the inner side of the line through `point_on_line`, i.e. where
+/// (x − point_on_line)·outward_normal ≤ 0. `outward_normal` need not be unit. Empty when nothing is left or
+/// what is left has zero area.
+Polygon clip_half_plane(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal);
+
+/// The overlap polygon of two convex CCW polygons (CCW). Empty when they are disjoint or only touch (zero
+/// area: shared edge, shared vertex).
+Polygon convex_intersection(std::span<const Vec2> a, std::span<const Vec2> b);
+
+/// What the DEM contact needs from an overlap.
+struct Overlap {
+  SmallPolygon polygon;  ///< the overlap polygon, CCW; empty when area == 0
+  double area = 0.0;     ///< m² (per 1 m depth)
+  Vec2 centroid = Vec2::Zero();  ///< the force point of eq. (1)
+  /// Points where the outline of the first polygon crosses the outline of the second (vertices of the overlap
+  /// joining an edge of one to an edge of the other), in the overlap's CCW order. Two for a generic contact;
+  /// zero when one polygon contains the other; more in degenerate or very deep contacts.
+  boost::container::static_vector<Vec2, 2 * kMaxVertices> crossings;
+  bool empty() const { return polygon.empty(); }
+};
+
+/// Overlap of two convex CCW polygons, each with at most kMaxVertices vertices. No heap allocation.
+Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b);
+/// Overlap of a convex CCW polygon (≤ kMaxVertices vertices) with the half plane
+/// {x : (x − point_on_line)·outward_normal ≤ 0} (a wall: outward_normal points out of the wall solid).
+/// The crossings are the two points where the outline crosses the line. No heap allocation.
+Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal);
+
+}  // namespace cosim::geometry

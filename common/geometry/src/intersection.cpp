@@ -1,0 +1,144 @@
+#include "cosim/geometry/intersection.hpp"
+
+#include <cassert>
+#include <stdexcept>
+
+namespace cosim::geometry {
+namespace {
+
+// Sutherland–Hodgman clipping of a convex polygon by a sequence of half planes, with provenance: every vertex
+// carries whether the edge leaving it lies on the clipping outline ("second") or on the clipped polygon's own
+// outline ("first"). A vertex whose incoming and outgoing edges come from different outlines is a point where
+// the two outlines cross (paper Fig. 2).
+struct TaggedVertex {
+  Vec2 point;
+  bool edge_on_second;  ///< the edge from this vertex to the next lies on the clipping outline
+};
+
+template <class Buffer>
+void load(std::span<const Vec2> polygon, Buffer& out) {
+  out.clear();
+  for (const Vec2& v : polygon) out.push_back({v, false});
+}
+
+// Keeps the part of `in` where side(x) = cross(direction, x − origin) ≥ 0 (left of the directed line).
+// Points exactly on the line count as inside, so touching outlines give a zero-area polygon, removed later.
+template <class Buffer>
+void clip_left_of(const Buffer& in, const Vec2& origin, const Vec2& direction, Buffer& out) {
+  out.clear();
+  const std::size_t n = in.size();
+  if (n == 0) return;
+  double d_cur = cross(direction, in[0].point - origin);
+  const double d_first = d_cur;
+  for (std::size_t i = 0; i < n; ++i) {
+    const TaggedVertex& cur = in[i];
+    const TaggedVertex& next = in[i + 1 < n ? i + 1 : 0];
+    const double d_next = i + 1 < n ? cross(direction, next.point - origin) : d_first;
+    if (d_cur >= 0.0) {
+      if (d_next >= 0.0) {
+        out.push_back(cur);
+      } else if (d_cur == 0.0) {
+        out.push_back({cur.point, true});  // leaving along the clip line from a point on it
+      } else {
+        out.push_back(cur);
+        const double t = d_cur / (d_cur - d_next);
+        out.push_back({cur.point + t * (next.point - cur.point), true});
+      }
+    } else if (d_next > 0.0) {
+      const double t = d_cur / (d_cur - d_next);
+      out.push_back({cur.point + t * (next.point - cur.point), cur.edge_on_second});
+    }
+    d_cur = d_next;
+  }
+}
+
+// Area, centroid and crossings of the tagged result; an empty Overlap when its area is not positive.
+template <class Buffer>
+Overlap finish(const Buffer& clipped) {
+  Overlap result;
+  const std::size_t n = clipped.size();
+  if (n < 3) return result;
+  const Vec2 o = clipped[0].point;
+  double twice_area = 0.0;
+  Vec2 sum = Vec2::Zero();
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 p = clipped[i].point - o, q = clipped[i + 1].point - o;
+    const double c = cross(p, q);
+    twice_area += c;
+    sum += c * (p + q);
+  }
+  if (!(twice_area > 0.0)) return result;
+  result.area = 0.5 * twice_area;
+  result.centroid = o + sum / (3.0 * twice_area);
+  for (std::size_t i = 0; i < n; ++i) {
+    result.polygon.push_back(clipped[i].point);
+    const bool incoming = clipped[i == 0 ? n - 1 : i - 1].edge_on_second;
+    if (incoming != clipped[i].edge_on_second) result.crossings.push_back(clipped[i].point);
+  }
+  return result;
+}
+
+template <class Buffer>
+Overlap overlap_with_buffers(std::span<const Vec2> a, std::span<const Vec2> b, Buffer& work, Buffer& spare) {
+  load(a, work);
+  const std::size_t m = b.size();
+  for (std::size_t j = 0; j < m && !work.empty(); ++j) {
+    const Vec2& p = b[j];
+    const Vec2& q = b[j + 1 < m ? j + 1 : 0];
+    clip_left_of(work, p, q - p, spare);
+    std::swap(work, spare);
+  }
+  return finish(work);
+}
+
+using SmallBuffer = boost::container::static_vector<TaggedVertex, 2 * kMaxVertices>;
+
+}  // namespace
+
+Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b) {
+  if (a.size() > kMaxVertices || b.size() > kMaxVertices)
+    throw std::length_error("overlap_of: polygons with more than kMaxVertices vertices");
+  SmallBuffer work, spare;
+  return overlap_with_buffers(a, b, work, spare);
+}
+
+Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {
+  if (polygon.size() > kMaxVertices)
+    throw std::length_error("half_plane_overlap: polygon with more than kMaxVertices vertices");
+  SmallBuffer work, spare;
+  load(polygon, work);
+  // The inner side (x − p)·n ≤ 0 is the left of the direction perp(n): cross(perp(n), x − p) = −n·(x − p).
+  clip_left_of(work, point_on_line, perp(outward_normal), spare);
+  return finish(spare);
+}
+
+Polygon clip_half_plane(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {
+  std::vector<TaggedVertex> work, spare;
+  load(polygon, work);
+  clip_left_of(work, point_on_line, perp(outward_normal), spare);
+  Polygon out;
+  if (spare.size() < 3) return out;
+  for (const TaggedVertex& v : spare) out.push_back(v.point);
+  if (!(signed_area(out) > 0.0)) out.clear();
+  return out;
+}
+
+Polygon convex_intersection(std::span<const Vec2> a, std::span<const Vec2> b) {
+  std::vector<TaggedVertex> work, spare;
+  work.reserve(a.size() + b.size());
+  spare.reserve(a.size() + b.size());
+  load(a, work);
+  const std::size_t m = b.size();
+  for (std::size_t j = 0; j < m && !work.empty(); ++j) {
+    const Vec2& p = b[j];
+    const Vec2& q = b[j + 1 < m ? j + 1 : 0];
+    clip_left_of(work, p, q - p, spare);
+    std::swap(work, spare);
+  }
+  Polygon out;
+  for (const TaggedVertex& v : work) out.push_back(v.point);
+  if (out.size() < 3 || !(signed_area(out) > 0.0)) out.clear();
+  return out;
+}
+
+}  // namespace cosim::geometry

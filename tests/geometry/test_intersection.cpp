@@ -1,0 +1,161 @@
+// Half-plane clipping and convex overlaps against hand-computed answers, degenerate cases included.
+#include "cosim/geometry/intersection.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace cosim::geometry {
+namespace {
+
+Polygon rectangle(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+template <class Points>
+bool has_point(const Points& points, const Vec2& p, double tol = 1e-14) {
+  for (const Vec2& q : points)
+    if ((q - p).norm() <= tol) return true;
+  return false;
+}
+
+TEST(ClipHalfPlane, KeepsInnerSide) {
+  const Polygon sq = rectangle(0, 0, 2, 2);
+  // Keep x ≤ 0.5 (outward normal +x).
+  const Polygon left = clip_half_plane(sq, {0.5, 0}, {1, 0});
+  EXPECT_DOUBLE_EQ(area(left), 1.0);
+  EXPECT_GT(signed_area(left), 0.0);
+  // Diagonal cut through two corners: half the square.
+  EXPECT_DOUBLE_EQ(area(clip_half_plane(sq, {0, 0}, {1, -1})), 2.0);
+  // Entirely inside / outside.
+  EXPECT_DOUBLE_EQ(area(clip_half_plane(sq, {5, 0}, {1, 0})), 4.0);
+  EXPECT_TRUE(clip_half_plane(sq, {-1, 0}, {1, 0}).empty());
+  // The line along an edge: the whole square on the inner side, or only the zero-area edge (empty).
+  EXPECT_DOUBLE_EQ(area(clip_half_plane(sq, {0, 0}, {-1, 0})), 4.0);
+  EXPECT_TRUE(clip_half_plane(sq, {0, 0}, {1, 0}).empty());
+}
+
+TEST(HalfPlaneOverlap, WallOverlapAreaCentroidAndCrossings) {
+  // A unit square sunk 0.1 into a floor y ≤ 0 (outward normal of the floor solid: +y).
+  const Polygon sq = rectangle(0, -0.1, 1, 0.9);
+  const Overlap o = half_plane_overlap(sq, {0, 0}, {0, 1});
+  EXPECT_NEAR(o.area, 0.1, 1e-15);
+  EXPECT_NEAR((o.centroid - Vec2(0.5, -0.05)).norm(), 0.0, 1e-15);
+  ASSERT_EQ(o.crossings.size(), 2u);
+  EXPECT_TRUE(has_point(o.crossings, {0, 0}));
+  EXPECT_TRUE(has_point(o.crossings, {1, 0}));
+  // Resting exactly on the floor: no overlap.
+  EXPECT_TRUE(half_plane_overlap(rectangle(0, 0, 1, 1), {0, 0}, {0, 1}).empty());
+}
+
+TEST(ConvexIntersection, OverlappingSquares) {
+  const Overlap o = overlap_of(rectangle(0, 0, 2, 2), rectangle(1, 1, 3, 3));
+  EXPECT_DOUBLE_EQ(o.area, 1.0);
+  EXPECT_NEAR((o.centroid - Vec2(1.5, 1.5)).norm(), 0.0, 1e-15);
+  ASSERT_EQ(o.crossings.size(), 2u);
+  EXPECT_TRUE(has_point(o.crossings, {2, 1}));
+  EXPECT_TRUE(has_point(o.crossings, {1, 2}));
+  EXPECT_EQ(o.polygon.size(), 4u);
+  EXPECT_DOUBLE_EQ(area(convex_intersection(rectangle(0, 0, 2, 2), rectangle(1, 1, 3, 3))), 1.0);
+}
+
+TEST(ConvexIntersection, TriangleOverSquareCorner) {
+  // Square [0,2]² and the triangle (1,1),(4,1),(1,4): overlap is the triangle (1,1),(2,1),(2,2),(1,2) minus
+  // nothing — the hypotenuse x+y=5 misses the square — so the overlap is the unit square [1,2]².
+  const Overlap o = overlap_of(rectangle(0, 0, 2, 2), Polygon{{1, 1}, {4, 1}, {1, 4}});
+  EXPECT_NEAR(o.area, 1.0, 1e-15);
+  // Crossings of the outlines: (2,1) and (1,2); the vertex (1,1) of the triangle lies inside the square.
+  ASSERT_EQ(o.crossings.size(), 2u);
+  EXPECT_TRUE(has_point(o.crossings, {2, 1}));
+  EXPECT_TRUE(has_point(o.crossings, {1, 2}));
+}
+
+TEST(ConvexIntersection, RotatedSquaresOctagon) {
+  // Unit square centred at 0 and the same square rotated by 45°: a regular octagon with 8 crossings,
+  // area 2(√2 − 1) (the octagon of inradius 1/2).
+  const Polygon a = rectangle(-0.5, -0.5, 0.5, 0.5);
+  const double h = std::sqrt(0.5);
+  const Polygon b{{h, 0}, {0, h}, {-h, 0}, {0, -h}};
+  const Overlap o = overlap_of(a, b);
+  EXPECT_NEAR(o.area, 2.0 * (std::sqrt(2.0) - 1.0), 1e-15);
+  EXPECT_EQ(o.crossings.size(), 8u);
+  EXPECT_NEAR(o.centroid.norm(), 0.0, 1e-15);
+}
+
+TEST(ConvexIntersection, DisjointIsEmpty) {
+  EXPECT_TRUE(overlap_of(rectangle(0, 0, 1, 1), rectangle(2, 0, 3, 1)).empty());
+  EXPECT_TRUE(convex_intersection(rectangle(0, 0, 1, 1), rectangle(2, 0, 3, 1)).empty());
+}
+
+TEST(ConvexIntersection, TouchingEdgesHaveZeroArea) {
+  EXPECT_TRUE(overlap_of(rectangle(0, 0, 1, 1), rectangle(1, 0, 2, 1)).empty());
+  EXPECT_TRUE(overlap_of(rectangle(0, 0, 1, 1), rectangle(1, 0.5, 2, 1.5)).empty());
+  EXPECT_TRUE(convex_intersection(rectangle(0, 0, 1, 1), rectangle(1, 0, 2, 1)).empty());
+}
+
+TEST(ConvexIntersection, SharedVertexHasZeroArea) {
+  EXPECT_TRUE(overlap_of(rectangle(0, 0, 1, 1), rectangle(1, 1, 2, 2)).empty());
+  EXPECT_TRUE(overlap_of(rectangle(0, 0, 1, 1), Polygon{{1, 1}, {2, 1}, {1.5, 2}}).empty());
+}
+
+TEST(ConvexIntersection, OneInsideTheOther) {
+  const Polygon big = rectangle(0, 0, 4, 4), small = rectangle(1, 1, 2, 3);
+  for (const Overlap& o : {overlap_of(big, small), overlap_of(small, big)}) {
+    EXPECT_DOUBLE_EQ(o.area, 2.0);
+    EXPECT_NEAR((o.centroid - Vec2(1.5, 2.0)).norm(), 0.0, 1e-15);
+    EXPECT_TRUE(o.crossings.empty());
+  }
+  EXPECT_DOUBLE_EQ(area(convex_intersection(big, small)), 2.0);
+}
+
+TEST(ConvexIntersection, IdenticalPolygons) {
+  const Polygon sq = rectangle(0, 0, 1, 1);
+  EXPECT_DOUBLE_EQ(overlap_of(sq, sq).area, 1.0);
+}
+
+TEST(ConvexIntersection, CollinearEdgesFaceContact) {
+  // Two unit squares side by side, overlapping by 0.25 along x, edges collinear at y = 0 and y = 1.
+  const Overlap o = overlap_of(rectangle(0, 0, 1, 1), rectangle(0.75, 0, 1.75, 1));
+  EXPECT_DOUBLE_EQ(o.area, 0.25);
+  EXPECT_NEAR((o.centroid - Vec2(0.875, 0.5)).norm(), 0.0, 1e-15);
+  // The crossing line is vertical (one end of the overlap): its normal is ±x.
+  ASSERT_EQ(o.crossings.size(), 2u);
+  EXPECT_DOUBLE_EQ(o.crossings[0].x(), o.crossings[1].x());
+  // Collinear vertices in the input (a square with a midpoint on each edge).
+  const Polygon a{{0, 0}, {0.5, 0}, {1, 0}, {1, 0.5}, {1, 1}, {0.5, 1}, {0, 1}, {0, 0.5}};
+  EXPECT_DOUBLE_EQ(overlap_of(a, rectangle(0.5, 0.5, 2, 2)).area, 0.25);
+}
+
+TEST(ConvexIntersection, TinyOverlapOf1e12OfTheArea) {
+  const double eps = 1e-12;
+  const Overlap o = overlap_of(rectangle(0, 0, 1, 1), rectangle(1 - eps, 0.25, 2, 0.75));
+  EXPECT_NEAR(o.area, 0.5 * eps, 0.5 * eps * 1e-3);
+  EXPECT_NEAR(o.centroid.x(), 1 - 0.5 * eps, 1e-15);
+  EXPECT_NEAR(o.centroid.y(), 0.5, 1e-12);
+  // A corner poking δ = 1e-6 deep into an edge: a triangle of width δ and height 2·δ·0.5/(0.5 + δ) (the
+  // diamond's edges have slope 0.5/(0.5 + δ)), so area δ²/(1 + 2δ).
+  const double d = 1e-6;
+  const Polygon diamond{{1 - d, 0.5}, {1.5, 0}, {2 + d, 0.5}, {1.5, 1}};
+  const Overlap c = overlap_of(rectangle(0, 0, 1, 1), diamond);
+  EXPECT_NEAR(c.area, d * d / (1 + 2 * d), d * d * 1e-9);
+  ASSERT_EQ(c.crossings.size(), 2u);
+}
+
+TEST(ConvexIntersection, ResultIsCcwAndOrderIndependentArea) {
+  const Polygon a{{0, 0}, {3, 0.5}, {2.5, 2}, {0.2, 1.8}};
+  const Polygon b{{1, -1}, {4, 1}, {1.5, 3}};
+  const Overlap ab = overlap_of(a, b), ba = overlap_of(b, a);
+  EXPECT_NEAR(ab.area, ba.area, 1e-14);
+  EXPECT_NEAR((ab.centroid - ba.centroid).norm(), 0.0, 1e-14);
+  EXPECT_GT(signed_area(std::vector<Vec2>(ab.polygon.begin(), ab.polygon.end())), 0.0);
+  EXPECT_EQ(ab.crossings.size(), 2u);
+}
+
+TEST(ConvexIntersection, TooManyVerticesForTheInlineKernel) {
+  Polygon many;
+  for (int k = 0; k < 40; ++k) many.emplace_back(std::cos(2 * std::numbers::pi * k / 40), std::sin(2 * std::numbers::pi * k / 40));
+  EXPECT_THROW(overlap_of(many, many), std::length_error);
+  EXPECT_NEAR(area(convex_intersection(many, many)), area(many), 1e-14);
+}
+
+}  // namespace
+}  // namespace cosim::geometry
