@@ -48,7 +48,7 @@ struct MeshSizing {
                                        ///< and 25–30° work in practice for inputs without small input angles
   /// Optional local bound on the longest edge (m) at a point; the effective bound of a triangle is
   /// min(max_edge, size_at(centroid)). Empty: uniform `max_edge`.
-  std::function<double(const Eigen::Vector2d&)> size_at;
+  std::function<double(const Eigen::Vector2d&)> size_at = {};
 };
 
 /// Meshes `domain` by a CGAL constrained Delaunay triangulation of its edges refined by Delaunay refinement
