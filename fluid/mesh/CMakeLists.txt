@@ -6,5 +6,5 @@ add_library(cosim_fluid_mesh
 add_library(cosim::fluid_mesh ALIAS cosim_fluid_mesh)
 target_include_directories(cosim_fluid_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(cosim_fluid_mesh
-  PUBLIC Eigen3::Eigen
+  PUBLIC cosim::geometry Eigen3::Eigen
   PRIVATE CGAL::CGAL cosim::options)

@@ -24,8 +24,8 @@ Domain three_holes() {
 }
 
 double domain_area(const Domain& d) {
-  double area = polygon_area(d.outer);
-  for (const auto& h : d.holes) area -= polygon_area(h);
+  double area = geometry::area(d.outer);
+  for (const auto& h : d.holes) area -= geometry::area(h);
   return area;
 }
 
@@ -42,8 +42,8 @@ TEST(Mesher, NoTriangleCentroidInsideAHole) {
   const Mesh mesh = generate_mesh(d, {.max_edge = 0.05});
   for (const auto& t : mesh.triangles) {
     const Eigen::Vector2d c = (mesh.nodes[t[0]] + mesh.nodes[t[1]] + mesh.nodes[t[2]]) / 3;
-    for (const auto& h : d.holes) ASSERT_FALSE(inside_polygon(h, c));
-    ASSERT_TRUE(inside_polygon(d.outer, c));
+    for (const auto& h : d.holes) ASSERT_FALSE(geometry::contains(h, c));
+    ASSERT_TRUE(geometry::contains(d.outer, c));
   }
 }
 
@@ -135,7 +135,7 @@ TEST(Mesher, SizeFieldIsRespectedLocally) {
     if ((c - centre).norm() < 0.2) ++fine;
   }
   // The fine annulus (area π·0.2² − pentagon) at h = 0.01 needs at least area / (√3/4 · h²) triangles.
-  const double fine_area = std::numbers::pi * 0.04 - polygon_area(d.holes[1]);
+  const double fine_area = std::numbers::pi * 0.04 - geometry::area(d.holes[1]);
   EXPECT_GT(fine, fine_area / (std::sqrt(3.0) / 4 * 1e-4));
 }
 

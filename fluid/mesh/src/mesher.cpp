@@ -116,7 +116,7 @@ void validate(const Domain& domain, const MeshSizing& sizing) {
   if (!(sizing.min_angle_deg >= 0 && sizing.min_angle_deg <= 33.8))
     fail("min_angle_deg must be in [0, 33.8] (Delaunay refinement does not terminate above), got " +
          std::to_string(sizing.min_angle_deg));
-  auto check_finite = [&](const PolygonVertices& p, int polygon) {
+  auto check_finite = [&](const geometry::Polygon& p, int polygon) {
     for (const auto& v : p)
       if (!v.allFinite()) fail(polygon_name(polygon) + " has a non-finite vertex");
   };
@@ -127,7 +127,7 @@ void validate(const Domain& domain, const MeshSizing& sizing) {
 Point to_point(const Eigen::Vector2d& v) { return Point(v.x(), v.y()); }
 
 /// Inserts the edges of `polygon` as constraints and records their markers by constraint id.
-void insert_polygon(Cdtp& cdt, const PolygonVertices& polygon, int polygon_index,
+void insert_polygon(Cdtp& cdt, const geometry::Polygon& polygon, int polygon_index,
                     const std::function<int(std::size_t)>& marker_of_edge,
                     std::map<Cdtp::Constraint_id, int>& marker_of) {
   std::vector<Cdtp::Vertex_handle> vertices;

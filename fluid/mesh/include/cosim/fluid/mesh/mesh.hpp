@@ -12,10 +12,9 @@
 
 #include <Eigen/Core>
 
-namespace cosim::fluid {
+#include "cosim/geometry/polygon.hpp"
 
-/// A counter-clockwise polygon, the same type as `cosim::geometry::Polygon`.
-using PolygonVertices = std::vector<Eigen::Vector2d>;
+namespace cosim::fluid {
 
 /// One edge on the boundary of the mesh.
 /// Invariant: `a → b` runs with the fluid on its left (counter-clockwise around the outer boundary, clockwise
@@ -35,9 +34,9 @@ struct Mesh {
 /// The region to mesh: `outer` minus the union of `holes`.
 /// Preconditions: simple polygons; holes strictly inside `outer`, pairwise disjoint.
 struct Domain {
-  PolygonVertices outer;
+  geometry::Polygon outer;
   std::vector<int> outer_markers;      ///< marker of outer edge i (vertex i → i+1), size == outer.size()
-  std::vector<PolygonVertices> holes;
+  std::vector<geometry::Polygon> holes;
   std::vector<int> hole_markers;       ///< one marker per hole (all its edges), size == holes.size()
 };
 
