@@ -1,2 +1,4 @@
 # fluid_mesh: the pore-space mesher, quality, mesh motion (ALE) and re-meshing. Budget: < 60 s in Release.
 cosim_add_test(NAME test_fluid_mesher SOURCES test_mesher.cpp LIBS cosim::fluid_mesh LABELS unit TIMEOUT 60)
+cosim_add_test(NAME test_fluid_point_locator SOURCES test_point_locator.cpp LIBS cosim::fluid_mesh LABELS unit TIMEOUT 60)
+cosim_add_test(NAME test_fluid_mesh_motion SOURCES test_mesh_motion.cpp LIBS cosim::fluid_mesh LABELS verification TIMEOUT 60)

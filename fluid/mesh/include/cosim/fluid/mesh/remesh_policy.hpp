@@ -1,0 +1,32 @@
+// When a moving mesh must be replaced by a fresh one: element quality below a threshold, an inverted element,
+// or a core that has travelled too far since the mesh was generated.
+#pragma once
+
+#include <limits>
+#include <span>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "cosim/fluid/mesh/mesh.hpp"
+
+namespace cosim::fluid {
+
+struct RemeshCriteria {
+  /// Re-mesh when any triangle's shape quality 4√3·A/Σl² (1 equilateral, 0 degenerate; see quality.hpp)
+  /// falls below this (the scenario's `fluid.remesh_quality`). A CGAL mesh with a 25° angle bound starts above
+  /// ≈ 0.5.
+  double min_shape_quality = 0.2;
+  /// Re-mesh when a hole's centre has moved farther than this (m) since the mesh was generated.
+  double max_travel = std::numeric_limits<double>::infinity();
+};
+
+enum class RemeshReason { None, Inverted, Quality, Travel };
+
+std::string_view to_string(RemeshReason reason);
+
+/// Why the mesh with nodes at `nodes` must be replaced, or RemeshReason::None. `travel`: MeshMotion::max_travel.
+RemeshReason remesh_reason(const Mesh& mesh, std::span<const Eigen::Vector2d> nodes, double travel,
+                           const RemeshCriteria& criteria);
+
+}  // namespace cosim::fluid
