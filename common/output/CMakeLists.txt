@@ -1,1 +1,16 @@
-# (to be written)
+# cosim::output — HDF5 run files (the contract of docs/output.md), XDMF sidecars, logging, progress, summaries.
+add_library(cosim_output
+  src/h5_file.cpp
+  src/run_file.cpp
+  src/run_file_reader.cpp
+  src/xdmf.cpp
+  src/logging.cpp
+  src/progress.cpp
+  src/summary.cpp
+)
+add_library(cosim::output ALIAS cosim_output)
+target_include_directories(cosim_output PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+# HDF5 stays private: no HDF5 header appears in ours.
+target_link_libraries(cosim_output
+  PUBLIC Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json
+  PRIVATE hdf5::hdf5 cosim::version cosim::options)
