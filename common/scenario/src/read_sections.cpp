@@ -1,0 +1,231 @@
+// Reading the scenario sections time, box, gravity, material, tapping, output, fluid and coupling.
+#include "read_sections.hpp"
+
+#include <initializer_list>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "cosim/scenario/endpoint.hpp"
+
+namespace cosim::scenario::detail {
+
+namespace {
+
+template <class Enum>
+Enum read_choice(const Value& value, std::initializer_list<std::pair<std::string_view, Enum>> choices) {
+  const std::string text = value.string();
+  std::string names;
+  for (const auto& [name, choice] : choices) {
+    if (name == text) return choice;
+    names += (names.empty() ? "'" : ", '") + std::string(name) + "'";
+  }
+  value.fail("expected one of " + names + ", got '" + text + "'");
+}
+
+int read_int_at_least(const Value& value, int minimum) {
+  const std::int64_t number = value.integer();
+  if (number < minimum || number > std::numeric_limits<int>::max()) {
+    value.fail("must be an integer >= " + std::to_string(minimum) + ", got " + value.text());
+  }
+  return static_cast<int>(number);
+}
+
+Time read_time(const Value& value) {
+  static constexpr std::string_view kKeys[] = {"end", "dt", "dt_safety"};
+  const Map map = value.map(kKeys);
+  Time time;
+  time.end = read_positive(map.required("end"));
+  if (const auto dt = map.find("dt")) time.dt = read_positive(*dt);
+  if (const auto safety = map.find("dt_safety")) time.dt_safety = read_in_interval(*safety, 0.0, false, 1.0, true);
+  return time;
+}
+
+Box read_box(const Value& value) {
+  static constexpr std::string_view kKeys[] = {"width", "height", "lid"};
+  const Map map = value.map(kKeys);
+  Box box;
+  box.width = read_positive(map.required("width"));
+  box.height = read_positive(map.required("height"));
+  if (const auto lid = map.find("lid")) box.lid = lid->boolean();
+  return box;
+}
+
+Material read_material(const Value& value) {
+  static constexpr std::string_view kKeys[] = {"density",          "young",        "damping", "friction",
+                                               "tangential_ratio", "wall_friction"};
+  const Map map = value.map(kKeys);
+  Material material;
+  material.density = read_positive(map.required("density"));
+  material.young = read_positive(map.required("young"));
+  if (const auto damping = map.find("damping")) material.damping = read_non_negative(*damping);
+  if (const auto friction = map.find("friction")) material.friction = read_non_negative(*friction);
+  if (const auto ratio = map.find("tangential_ratio")) material.tangential_ratio = read_positive(*ratio);
+  material.wall_friction = material.friction;  // the paper uses one mu for both (Sec. 2)
+  if (const auto wall = map.find("wall_friction")) material.wall_friction = read_non_negative(*wall);
+  return material;
+}
+
+Tapping read_tapping(const Value& value) {
+  static constexpr std::string_view kKeys[] = {"walls", "amplitude", "duration", "period",
+                                               "shape", "start",     "count"};
+  const Map map = value.map(kKeys);
+  Tapping tapping;
+  if (const auto walls = map.find("walls")) {
+    tapping.walls = read_choice<TappingWalls>(*walls, {{"bottom", TappingWalls::bottom}, {"all", TappingWalls::all}});
+  }
+  tapping.amplitude = read_non_negative(map.required("amplitude"));
+  if (const auto duration = map.find("duration")) tapping.duration = read_positive(*duration);
+  if (const auto period = map.find("period")) {
+    tapping.period = period->number();
+    if (!(tapping.period > tapping.duration)) {
+      period->fail("must be > duration (" + format_number(tapping.duration) + " s), got " + period->text());
+    }
+  } else if (!(tapping.period > tapping.duration)) {
+    map.required("duration").fail("must be < period (default " + format_number(tapping.period) + " s), got " +
+                                  map.required("duration").text());
+  }
+  if (const auto shape = map.find("shape")) {
+    tapping.shape = read_choice<PulseShape>(*shape, {{"half-sine", PulseShape::half_sine}, {"rectangle", PulseShape::rectangle}});
+  }
+  if (const auto start = map.find("start")) tapping.start = read_non_negative(*start);
+  if (const auto count = map.find("count")) {
+    tapping.count = count->integer();
+    if (*tapping.count < 1) count->fail("must be an integer >= 1, got " + count->text());
+  }
+  return tapping;
+}
+
+Output read_output(const Value* value, const ReadContext& context) {
+  Output output;
+  output.file = context.default_output_file;
+  if (value == nullptr) return output;
+  static constexpr std::string_view kKeys[] = {"file", "interval", "window", "xdmf"};
+  const Map map = value->map(kKeys);
+  if (const auto file = map.find("file")) output.file = file->string();
+  if (const auto interval = map.find("interval")) output.interval = read_positive(*interval);
+  if (const auto window = map.find("window")) {
+    const Eigen::Vector2d bounds = window->vector2();
+    if (!(bounds[0] >= 0.0 && bounds[0] < bounds[1])) {
+      window->fail("must be [t0, t1] with 0 <= t0 < t1, got [" + format_number(bounds[0]) + ", " +
+                   format_number(bounds[1]) + "]");
+    }
+    output.window = TimeWindow{bounds[0], bounds[1]};
+  }
+  if (const auto xdmf = map.find("xdmf")) output.xdmf = xdmf->boolean();
+  return output;
+}
+
+Newton read_newton(const Value& value) {
+  static constexpr std::string_view kKeys[] = {"tolerance", "max_iterations"};
+  const Map map = value.map(kKeys);
+  Newton newton;
+  if (const auto tolerance = map.find("tolerance")) newton.tolerance = read_positive(*tolerance);
+  if (const auto iterations = map.find("max_iterations")) newton.max_iterations = read_int_at_least(*iterations, 1);
+  return newton;
+}
+
+Fluid read_fluid(const Value& value) {
+  static constexpr std::string_view kKeys[] = {"density",  "viscosity", "core_ratio", "mesh_size",     "min_angle",
+                                               "top",      "scheme",    "newton",     "remesh_quality"};
+  const Map map = value.map(kKeys);
+  Fluid fluid;
+  fluid.density = read_positive(map.required("density"));
+  fluid.viscosity = read_positive(map.required("viscosity"));
+  if (const auto core = map.find("core_ratio")) fluid.core_ratio = read_in_interval(*core, 0.0, false, 1.0, true);
+  fluid.mesh_size = read_positive(map.required("mesh_size"));
+  // 33 degrees: Delaunay refinement (CGAL's mesher) is proven to terminate up to 20.7 degrees and does in
+  // practice up to about 33; beyond, it may refine forever.
+  if (const auto angle = map.find("min_angle")) fluid.min_angle = read_in_interval(*angle, 0.0, false, 33.0, true);
+  if (const auto top = map.find("top")) fluid.top = read_choice<FluidTop>(*top, {{"open", FluidTop::open}, {"wall", FluidTop::wall}});
+  if (const auto scheme = map.find("scheme")) {
+    fluid.scheme =
+        read_choice<FluidScheme>(*scheme, {{"newton", FluidScheme::newton}, {"semi-implicit", FluidScheme::semi_implicit}});
+  }
+  if (const auto newton = map.find("newton")) fluid.newton = read_newton(*newton);
+  if (const auto quality = map.find("remesh_quality")) {
+    fluid.remesh_quality = read_in_interval(*quality, 0.0, false, 1.0, false);
+  }
+  return fluid;
+}
+
+Endpoint read_endpoint(const Value& value) {
+  const std::string text = value.string();
+  try {
+    return parse_endpoint(text);
+  } catch (const std::invalid_argument& error) {
+    value.fail(error.what());
+  }
+}
+
+Coupling read_coupling(const Value* value) {
+  Coupling coupling;
+  if (value == nullptr) return coupling;
+  static constexpr std::string_view kKeys[] = {"every",          "forces",           "timeout",
+                                               "fluid_solver",   "drag_coefficient", "dem_executable",
+                                               "fluid_executable", "dem_endpoint",   "fluid_endpoint"};
+  const Map map = value->map(kKeys);
+  if (const auto every = map.find("every")) coupling.every = read_int_at_least(*every, 1);
+  if (const auto forces = map.find("forces")) {
+    coupling.forces =
+        read_choice<CouplingForces>(*forces, {{"hold", CouplingForces::hold}, {"extrapolate", CouplingForces::extrapolate}});
+  }
+  if (const auto timeout = map.find("timeout")) coupling.timeout = read_positive(*timeout);
+  if (const auto solver = map.find("fluid_solver")) {
+    coupling.fluid_solver = read_choice<FluidSolver>(*solver, {{"fem", FluidSolver::fem}, {"drag-law", FluidSolver::drag_law}});
+  }
+  if (const auto drag = map.find("drag_coefficient")) coupling.drag_coefficient = read_non_negative(*drag);
+  if (const auto dem = map.find("dem_executable")) coupling.dem_executable = dem->string();
+  if (const auto fluid = map.find("fluid_executable")) coupling.fluid_executable = fluid->string();
+  if (const auto dem = map.find("dem_endpoint")) coupling.dem_endpoint = read_endpoint(*dem);
+  if (const auto fluid = map.find("fluid_endpoint")) coupling.fluid_endpoint = read_endpoint(*fluid);
+  return coupling;
+}
+
+}  // namespace
+
+double read_positive(const Value& value) {
+  const double number = value.number();
+  if (!(number > 0.0)) value.fail("must be > 0, got " + value.text());
+  return number;
+}
+
+double read_non_negative(const Value& value) {
+  const double number = value.number();
+  if (!(number >= 0.0)) value.fail("must be >= 0, got " + value.text());
+  return number;
+}
+
+double read_in_interval(const Value& value, double low, bool low_closed, double high, bool high_closed) {
+  const double number = value.number();
+  const bool above = low_closed ? number >= low : number > low;
+  const bool below = high_closed ? number <= high : number < high;
+  if (!above || !below) {
+    value.fail("must be in " + std::string(low_closed ? "[" : "(") + format_number(low) + ", " +
+               format_number(high) + (high_closed ? "]" : ")") + ", got " + value.text());
+  }
+  return number;
+}
+
+Scenario read_scenario(const Value& root, const ReadContext& context) {
+  if (!root.node().IsDefined() || root.node().IsNull()) root.fail("the scenario is empty");
+  static constexpr std::string_view kKeys[] = {"time",      "box",    "gravity", "material", "tapping",
+                                               "particles", "output", "fluid",   "coupling", "holes"};
+  const Map map = root.map(kKeys);
+  Scenario scenario;
+  scenario.time = read_time(map.required("time"));
+  scenario.box = read_box(map.required("box"));
+  if (const auto gravity = map.find("gravity")) scenario.gravity = gravity->vector2();
+  scenario.material = read_material(map.required("material"));
+  if (const auto tapping = map.find("tapping")) scenario.tapping = read_tapping(*tapping);
+  scenario.particles = read_particles(map.required("particles"), context);
+  const auto output = map.find("output");
+  scenario.output = read_output(output ? &*output : nullptr, context);
+  if (const auto fluid = map.find("fluid")) scenario.fluid = read_fluid(*fluid);
+  const auto coupling = map.find("coupling");
+  scenario.coupling = read_coupling(coupling ? &*coupling : nullptr);
+  if (const auto holes = map.find("holes")) scenario.holes = read_particle_list(*holes);
+  return scenario;
+}
+
+}  // namespace cosim::scenario::detail

@@ -1,0 +1,219 @@
+// Every class of scenario error, asserting the exact message: file, 1-based line and column, key path, text.
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include "scenario_test_support.hpp"
+
+namespace cosim::scenario {
+namespace {
+
+using test::error_of;
+using test::kMinimal;
+
+// The issue's own example: friction on line 14, column 3.
+TEST(ScenarioErrors, OutOfRangeNumberNamesFileLineColumnAndKey) {
+  const std::string yaml = R"(# The wide system of the paper, Sec. 7.1.
+time:
+  end: 1.0
+box:
+  width: 0.06
+  height: 0.07
+gravity: [0.0, -9.81]
+
+# Particles of the paper, Sec. 2.
+material:
+  density: 5000
+  young: 1.0e6
+  damping: 1.5
+  friction: -0.3
+particles: {generate: {count: 195, length_scale: 1.5e-3, corners: [5, 9]}}
+)";
+  EXPECT_EQ(error_of(yaml, {}, "scenarios/wide.yaml"),
+            "scenarios/wide.yaml:14:3: material.friction: must be >= 0, got -0.3");
+}
+
+// Replaces the line `from` of kMinimal-like text to make one error.
+std::string minimal_with(const std::string& from, const std::string& to) {
+  std::string yaml = kMinimal;
+  const auto at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return yaml.replace(at, from.size(), to);
+}
+
+TEST(ScenarioErrors, UnknownKeySuggestsTheNearestKnownKey) {
+  EXPECT_EQ(error_of(minimal_with("young: 1.0e6", "young: 1.0e6, frction: 0.3")),
+            "test.yaml:3:41: material.frction: unknown key 'frction' (did you mean 'friction'?)");
+}
+
+TEST(ScenarioErrors, UnknownKeyFarFromEveryKeyListsTheKnownKeys) {
+  EXPECT_EQ(error_of(kMinimal + "colour: red\n"),
+            "test.yaml:7:1: colour: unknown key 'colour' (known keys: 'time', 'box', 'gravity', 'material', "
+            "'tapping', 'particles', 'output', 'fluid', 'coupling', 'holes')");
+}
+
+TEST(ScenarioErrors, WrongTypes) {
+  EXPECT_EQ(error_of(minimal_with("density: 5000", "density: abc")),
+            "test.yaml:3:12: material.density: expected a number, got 'abc'");
+  EXPECT_EQ(error_of(minimal_with("{end: 0.5}", "{end: [1, 2]}")),
+            "test.yaml:1:8: time.end: expected a number, got a sequence");
+  EXPECT_EQ(error_of(minimal_with("{end: 0.5}", "{end: }")),
+            "test.yaml:1:8: time.end: expected a number, got an empty value");
+  EXPECT_EQ(error_of(minimal_with("height: 0.2}", "height: 0.2, lid: maybe}")),
+            "test.yaml:2:33: box.lid: expected true or false, got 'maybe'");
+  EXPECT_EQ(error_of(kMinimal + "gravity: [0, -9.81, 0]\n"),
+            "test.yaml:7:1: gravity: expected [x, y], got a sequence of 3 items");
+  EXPECT_EQ(error_of(kMinimal + "gravity: [0, down]\n"), "test.yaml:7:14: gravity[1]: expected a number, got 'down'");
+  EXPECT_EQ(error_of(kMinimal + "output: run.h5\n"),
+            "test.yaml:7:1: output: expected a mapping (a section of keys), got 'run.h5'");
+  EXPECT_EQ(error_of(kMinimal + "tapping: {amplitude: 0.1, count: 2.5}\n"),
+            "test.yaml:7:27: tapping.count: expected an integer, got '2.5'");
+  EXPECT_EQ(error_of(kMinimal + "tapping: {amplitude: 0.1, walls: sides}\n"),
+            "test.yaml:7:27: tapping.walls: expected one of 'bottom', 'all', got 'sides'");
+}
+
+TEST(ScenarioErrors, NonFiniteNumbers) {
+  EXPECT_EQ(error_of(minimal_with("young: 1.0e6", "young: .inf")),
+            "test.yaml:3:27: material.young: must be a finite number, got '.inf'");
+  EXPECT_EQ(error_of(minimal_with("young: 1.0e6", "young: 1e999")),
+            "test.yaml:3:27: material.young: is out of the range of a double, got '1e999'");
+}
+
+TEST(ScenarioErrors, MissingRequiredValues) {
+  EXPECT_EQ(error_of(minimal_with("box: {width: 0.06, height: 0.2}", "box: {width: 0.06}")),
+            "test.yaml:2:1: box.height: missing required value");
+  EXPECT_EQ(error_of(minimal_with("material: {density: 5000, young: 1.0e6}\n", "")),
+            "test.yaml:1:1: material: missing required value");
+  EXPECT_EQ(error_of(kMinimal + "tapping: {period: 0.4}\n"), "test.yaml:7:1: tapping.amplitude: missing required value");
+  EXPECT_EQ(error_of(minimal_with(", position: [0.03, 0.01]", "")),
+            "test.yaml:6:7: particles.list[0].position: missing required value");
+  EXPECT_EQ(error_of(""), "test.yaml:1:1: (document): the scenario is empty");
+}
+
+TEST(ScenarioErrors, OutOfRangeNumbers) {
+  EXPECT_EQ(error_of(minimal_with("density: 5000", "density: 0")), "test.yaml:3:12: material.density: must be > 0, got 0");
+  EXPECT_EQ(error_of(minimal_with("{end: 0.5}", "{end: 0.5, dt: -1e-5}")),
+            "test.yaml:1:18: time.dt: must be > 0, got -1e-5");
+  EXPECT_EQ(error_of(minimal_with("{end: 0.5}", "{end: 0.5, dt_safety: 1.5}")),
+            "test.yaml:1:18: time.dt_safety: must be in (0, 1], got 1.5");
+  EXPECT_EQ(error_of(kMinimal + "fluid: {density: 1000, viscosity: 1, mesh_size: 1e-3, core_ratio: 0}\n"),
+            "test.yaml:7:55: fluid.core_ratio: must be in (0, 1], got 0");
+  EXPECT_EQ(error_of(kMinimal + "fluid: {density: 1000, viscosity: 1, mesh_size: 1e-3, min_angle: 34}\n"),
+            "test.yaml:7:55: fluid.min_angle: must be in (0, 33], got 34");
+  EXPECT_EQ(error_of(kMinimal + "fluid: {density: 1000, viscosity: 1, mesh_size: 1e-3, newton: {max_iterations: 0}}\n"),
+            "test.yaml:7:64: fluid.newton.max_iterations: must be an integer >= 1, got 0");
+  EXPECT_EQ(error_of(kMinimal + "tapping: {amplitude: 0.1, duration: 0.01, period: 0.01}\n"),
+            "test.yaml:7:43: tapping.period: must be > duration (0.01 s), got 0.01");
+  EXPECT_EQ(error_of(kMinimal + "tapping: {amplitude: 0.1, duration: 0.5}\n"),
+            "test.yaml:7:27: tapping.duration: must be < period (default 0.4 s), got 0.5");
+  EXPECT_EQ(error_of(kMinimal + "tapping: {amplitude: 0.1, count: 0}\n"),
+            "test.yaml:7:27: tapping.count: must be an integer >= 1, got 0");
+  EXPECT_EQ(error_of(kMinimal + "output: {window: [0.5, 0.4]}\n"),
+            "test.yaml:7:10: output.window: must be [t0, t1] with 0 <= t0 < t1, got [0.5, 0.4]");
+  EXPECT_EQ(error_of(kMinimal + "coupling: {every: 0}\n"), "test.yaml:7:12: coupling.every: must be an integer >= 1, got 0");
+}
+
+const std::string kGenerateHead = "time: {end: 1}\nbox: {width: 0.06, height: 0.2}\nmaterial: {density: 5000, young: 1e6}\n";
+
+TEST(ScenarioErrors, GenerateRanges) {
+  EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 0, length_scale: 1e-3, corners: [5, 9]}}\n"),
+            "test.yaml:4:24: particles.generate.count: must be an integer >= 1, got 0");
+  EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [2, 9]}}\n"),
+            "test.yaml:4:64: particles.generate.corners[0]: must be an integer >= 3 (a polygon has at least 3 corners), "
+            "got 2");
+  EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [6, 5]}}\n"),
+            "test.yaml:4:67: particles.generate.corners[1]: must be an integer in [min, 1000] = [6, 1000], got 5");
+  EXPECT_EQ(error_of(kGenerateHead +
+                     "particles: {generate: {count: 5, length_scale: 1e-3, corners: [5, 9], radius_jitter: 0.5}}\n"),
+            "test.yaml:4:71: particles.generate.radius_jitter: must be in [0, 0.5), got 0.5");
+  EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [5, 9], seed: -1}}\n"),
+            "test.yaml:4:71: particles.generate.seed: expected a non-negative integer, got '-1'");
+}
+
+TEST(ScenarioErrors, PolygonsMustBeSimpleAndConvex) {
+  const auto with_vertices = [](const std::string& vertices) {
+    return minimal_with("[[-0.001, -0.001], [0.001, -0.001], [0.001, 0.001], [-0.001, 0.001]]", vertices);
+  };
+  const std::string where = "test.yaml:6:8: particles.list[0].vertices: ";
+  EXPECT_EQ(error_of(with_vertices("[[0, 0], [1, 0]]")), where + "a polygon needs at least 3 vertices, got 2");
+  EXPECT_EQ(error_of(with_vertices("[[0, 0], [2, 0], [1, 0.5], [2, 1], [0, 1]]")),
+            where + "the polygon is not convex (reflex angle at vertex 2)");
+  EXPECT_EQ(error_of(with_vertices("[[0, 0], [1, 1], [1, 0], [0, 1]]")),  // a bow tie
+            where + "the polygon is self-intersecting (edge 0-1 meets edge 2-3)");
+  EXPECT_EQ(error_of(with_vertices("[[0, 0], [1, 0], [1, 1], [0, 0]]")),
+            where + "vertex 3 repeats vertex 0 (do not repeat the first vertex to close the polygon)");
+  EXPECT_EQ(error_of(with_vertices("[[0, 0], [1, 0], [2, 0]]")), where + "the polygon has zero area");
+  // A pentagram: every corner turns the same way, but the outline crosses itself.
+  EXPECT_EQ(error_of(with_vertices("[[0, 1], [0.588, -0.809], [-0.951, 0.309], [0.951, 0.309], [-0.588, -0.809]]")),
+            where + "the polygon is self-intersecting (edge 0-1 meets edge 2-3)");
+}
+
+TEST(ScenarioErrors, ListItemsCarryTheirIndex) {
+  const std::string yaml = kMinimal + R"(    - {vertices: [[0, 0], [1, 0], [1, 1]], position: [0.01, 0.01]}
+    - {vertices: [[0, 0], [1, 0], [1, 1]], position: [0.01, 0.01], angle: fast}
+)";
+  EXPECT_EQ(error_of(yaml), "test.yaml:8:68: particles.list[2].angle: expected a number, got 'fast'");
+  EXPECT_EQ(error_of(kMinimal + "holes:\n  - {vertices: [[0, 0], [1, 1]], position: [0, 0]}\n"),
+            "test.yaml:8:6: holes[0].vertices: a polygon needs at least 3 vertices, got 2");
+}
+
+TEST(ScenarioErrors, ExactlyOneParticleSource) {
+  const std::string head = kGenerateHead;
+  EXPECT_EQ(error_of(head + "particles: {}\n"),
+            "test.yaml:4:1: particles: give exactly one of 'generate', 'from' or 'list', got none");
+  EXPECT_EQ(error_of(head + "particles: {from: a.h5, list: []}\n"),
+            "test.yaml:4:1: particles: give exactly one of 'generate', 'from' or 'list', got 'from' and 'list'");
+  EXPECT_EQ(error_of(head + "particles: {generate: {count: 1, length_scale: 1e-3, corners: [5, 9]}, frame: 2}\n"),
+            "test.yaml:4:72: particles.frame: only allowed with 'from' (the frame of the file to read)");
+  EXPECT_EQ(error_of(head + "particles: {list: []}\n"),
+            "test.yaml:4:13: particles.list: the list is empty: give at least one particle");
+}
+
+TEST(ScenarioErrors, FromFileMustExist) {
+  const std::string message = error_of(kGenerateHead + "particles: {from: no-such-packing.h5}\n", {}, "/data/runs/s.yaml");
+  EXPECT_EQ(message, "/data/runs/s.yaml:4:13: particles.from: file '/data/runs/no-such-packing.h5' does not exist "
+                     "(a relative path is relative to the scenario file's folder)");
+}
+
+TEST(ScenarioErrors, EndpointsMustParse) {
+  const auto coupling = [](const std::string& endpoint) {
+    return error_of(kMinimal + "coupling: {dem_endpoint: \"" + endpoint + "\"}\n");
+  };
+  const std::string where = "test.yaml:7:12: coupling.dem_endpoint: cannot parse endpoint '";
+  EXPECT_EQ(coupling("tcp://127.0.0.1"), where + "tcp://127.0.0.1': missing ':<port>'; expected tcp://<host>:<port>");
+  EXPECT_EQ(coupling("tcp://localhost:70000"),
+            where + "tcp://localhost:70000': the port must be an integer in 1..65535, got '70000'");
+  EXPECT_EQ(coupling("udp://x:1"),
+            where + "udp://x:1': unknown transport 'udp'; expected ipc://<path>, tcp://<host>:<port> or inproc://<name>");
+  EXPECT_EQ(coupling("ipc://"), where + "ipc://': the ipc path is empty");
+}
+
+TEST(ScenarioErrors, YamlSyntaxErrorsCarryYamlCppsPosition) {
+  // Line 3 " end: 2" is indented less than the map of `time` and more than the document: at its column 2.
+  EXPECT_EQ(error_of("time:\n  end: 1\n end: 2\n"), "test.yaml:3:2: YAML syntax error: end of map not found");
+  // yaml-cpp's 0-based mark, made 1-based.
+  const std::string unclosed = "time: {end: 1\nbox: [\n";
+  try {
+    (void)YAML::Load(unclosed);
+    FAIL() << "yaml-cpp accepted an unclosed flow map";
+  } catch (const YAML::ParserException& error) {
+    EXPECT_EQ(error_of(unclosed), "test.yaml:" + std::to_string(error.mark.line + 1) + ":" +
+                                      std::to_string(error.mark.column + 1) + ": YAML syntax error: " + error.msg);
+  }
+}
+
+TEST(ScenarioErrors, DuplicateKeys) {
+  EXPECT_EQ(error_of(kMinimal + "box: {width: 1, height: 1}\n"), "test.yaml:7:1: box: duplicate key 'box' (first given at line 2)");
+}
+
+TEST(ScenarioErrors, UnreadableFile) {
+  try {
+    (void)load_scenario("/no/such/scenario.yaml", {});
+    FAIL() << "no error";
+  } catch (const ScenarioError& error) {
+    EXPECT_STREQ(error.what(), "/no/such/scenario.yaml: cannot read: no such file");
+  }
+}
+
+}  // namespace
+}  // namespace cosim::scenario

@@ -1,0 +1,53 @@
+// The scenario files shipped in scenarios/ and the complete example of scenarios/README.md are valid.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cosim/scenario/loader.hpp"
+
+namespace cosim::scenario {
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(COSIM_SOURCE_DIR) / "scenarios";
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream stream(file);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+TEST(ShippedScenarios, EveryFileInScenariosLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    try {
+      (void)load_scenario(entry.path(), {});
+    } catch (const ScenarioError& error) {
+      ADD_FAILURE() << error.what();
+    }
+  }
+  if (count == 0) GTEST_SKIP() << "no scenario files in " << kScenarios;
+}
+
+// The README's complete example sits between the markers "<!-- complete example -->" and the closing fence.
+TEST(ShippedScenarios, TheReadmeExampleLoadsWithEverySection) {
+  const std::string readme = read_text(kScenarios / "README.md");
+  const std::string marker = "<!-- complete example -->\n```yaml\n";
+  const auto begin = readme.find(marker);
+  ASSERT_NE(begin, std::string::npos) << "marker missing in scenarios/README.md";
+  const auto end = readme.find("```", begin + marker.size());
+  ASSERT_NE(end, std::string::npos);
+  const std::string example = readme.substr(begin + marker.size(), end - begin - marker.size());
+  // Generated particles, so that no packing file is needed.
+  const Scenario s = parse_scenario(example, (kScenarios / "example.yaml").string(), {});
+  EXPECT_TRUE(s.tapping.has_value());
+  EXPECT_TRUE(s.fluid.has_value());
+  EXPECT_TRUE(s.output.window.has_value());
+  EXPECT_TRUE(std::holds_alternative<Generate>(s.particles));
+}
+
+}  // namespace
+}  // namespace cosim::scenario
