@@ -456,6 +456,7 @@ void RunFile::append_fluid_frame(const FluidFrame& frame) {
 void RunFile::close() {
   if (!state_ || state_->closed) return;
   State& s = *state_;
+  if (!s.shapes) write_particles({{}, {0}, {}, {}});  // the contract holds for a run that wrote no particles
   s.closed = true;
   if (s.options.xdmf) {
     s.xdmf.fluid_frames.resize(std::min(s.xdmf.fluid_frames.size(), s.frames));
