@@ -1,1 +1,9 @@
-# (to be written)
+# DEM tests. Labels: unit (kernels, exact values), verification (physics against closed forms and references).
+cosim_add_test(NAME test_dem_units
+  SOURCES test_contact_law.cpp
+  LIBS cosim::dem
+  LABELS unit TIMEOUT 60)
+cosim_add_test(NAME test_dem_verification
+  SOURCES test_restitution.cpp test_incline.cpp test_momentum.cpp test_sound_speed.cpp
+  LIBS cosim::dem
+  LABELS verification TIMEOUT 240)

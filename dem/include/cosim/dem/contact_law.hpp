@@ -1,0 +1,68 @@
+#pragma once
+// The contact law of the paper's Sec. 2 as pure functions: the contact geometry from an overlap (Fig. 2), the
+// characteristic length, the normal force (eqs. (1)–(2)) and the incremental tangential force (eqs. (3)–(4)).
+//
+// Sign conventions: a contact joins a "first" and a "second" body (the lower particle index first; for a wall
+// contact the wall is first). The unit normal n points from the first body into the second; the tangent is
+// t = perp(n) (n rotated by +90°). The force on the second body is F_n·n + f_t·t, the first gets the opposite.
+
+#include "cosim/dem/parameters.hpp"
+#include "cosim/geometry/intersection.hpp"
+
+#include <Eigen/Core>
+
+namespace cosim::dem {
+
+using geometry::Vec2;
+
+/// Where and along which direction two bodies push each other.
+struct ContactGeometry {
+  double area = 0.0;            ///< overlap area A, m²
+  Vec2 point = Vec2::Zero();    ///< force point: the centroid of the overlap polygon, m
+  Vec2 normal = Vec2::Zero();   ///< unit, from the first body into the second
+  double chord_length = 0.0;    ///< distance between the two outline crossings, m (0 when there are none)
+};
+
+/// The contact geometry of a particle–particle overlap. The normal is perpendicular to the line through the two
+/// points where the outlines cross; when there are more than two crossings (deep or degenerate contacts) the two
+/// farthest apart are used; when there are fewer than two (one outline inside the other) or they coincide, the
+/// normal falls back to the direction from the first centroid to the second. `first_to_second` (the centroid
+/// difference) orients the normal. Precondition: !overlap.empty().
+ContactGeometry particle_contact_geometry(const geometry::Overlap& overlap, const Vec2& first_to_second);
+
+/// l of eqs. (1)–(2) from l1, l2 (m).
+double characteristic_length(double l1, double l2, CharacteristicLength kind);
+/// l for a particle against a rigid wall at distance l1 from the centroid to the force point: a mirror-image
+/// particle behind the wall doubles the overlap, so l_wall = l(l1, l1) / 2 (= l1 for series and reference).
+double wall_characteristic_length(double l1, CharacteristicLength kind);
+
+/// Eq. (4): the effective tangential mass, 1/(1/m1 + 1/m2 + l1²/I1 + l2²/I2) (a wall: 1/m2 = l2²/I2 = 0).
+double effective_tangential_mass(double m1, double m2, double inertia1, double inertia2, double l1, double l2);
+
+struct ContactLawInput {
+  double area = 0.0;          ///< A, m²
+  double area_rate = 0.0;     ///< dA/dt, m²/s
+  double length = 0.0;        ///< l, m
+  double reduced_mass = 0.0;  ///< m_red = m1·m2/(m1 + m2), kg/m
+  double tangential_mass = 0.0;  ///< m_eff,∥ of eq. (4), kg/m
+  double tangential_velocity = 0.0;  ///< (v_second − v_first)·t at the force point, m/s
+  double spring = 0.0;        ///< tangential spring force from the previous step, N/m
+  double dt = 0.0;            ///< s
+  double friction = 0.0;      ///< μ
+};
+
+struct ContactLawResult {
+  double normal_force = 0.0;      ///< F_⊥ ≥ 0, N/m, on the second body along n
+  double tangential_force = 0.0;  ///< f_t, N/m, on the second body along t; |f_t| ≤ μ·F_⊥
+  double spring = 0.0;            ///< the tangential spring state for the next step, N/m
+  bool sliding = false;           ///< the Coulomb limit was reached
+};
+
+/// Eqs. (1)–(3). Normal: F_⊥ = Y·A/l + γ·sqrt(Y·m_red)·(1/l)·dA/dt, clamped at 0 so that damping during
+/// separation never makes the contact attractive. Tangential (incremental, with the damping term not
+/// accumulated): spring' = spring + Y_t·v_t·dt, F_∥ = spring' + sqrt(m_eff·Y_t)·v_t opposes the sliding; when
+/// |F_∥| > μ·F_⊥ it is capped at μ·F_⊥ and the spring is reset to the capped force (so a contact that stops
+/// sliding sticks at the Coulomb limit).
+ContactLawResult contact_law(const ContactLawInput& in, const Material& material);
+
+}  // namespace cosim::dem

@@ -1,0 +1,133 @@
+#pragma once
+// The polygonal DEM of the paper's Sec. 2: rigid convex polygons with area-overlap contacts (eqs. (1)–(4)),
+// box walls with tapping (Sec. 6), Gear BDF2 predictor–corrector time stepping (gear.hpp).
+//
+// One step: predict every body (gear.hpp) → world outlines → neighbour search (cell list) → contact forces at
+// the predicted state (particle pairs, then walls) + gravity + external loads → correct → blow-up check.
+// The per-contact history (previous overlap area for dA/dt, tangential spring) is a vector sorted by the pair
+// key, rebuilt every step from the live contacts by a merge with the previous one; an opened contact is dropped.
+
+#include "cosim/dem/contact_law.hpp"
+#include "cosim/dem/gear.hpp"
+#include "cosim/dem/neighbour_search.hpp"
+#include "cosim/dem/parameters.hpp"
+#include "cosim/dem/particle.hpp"
+#include "cosim/dem/walls.hpp"
+
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cosim::dem {
+
+/// The simulation became unphysical (non-finite state, a velocity above the continuum sound speed, an overlap
+/// above a quarter of a particle's area). what() names the step, time, particle and a smaller dt to try.
+class BlowUpError : public std::runtime_error {
+ public:
+  BlowUpError(const std::string& message, std::int64_t step, std::int32_t particle, double suggested_dt)
+      : std::runtime_error(message), step_(step), particle_(particle), suggested_dt_(suggested_dt) {}
+  std::int64_t step() const { return step_; }
+  std::int32_t particle() const { return particle_; }
+  double suggested_dt() const { return suggested_dt_; }
+
+ private:
+  std::int64_t step_;
+  std::int32_t particle_;
+  double suggested_dt_;
+};
+
+/// One live contact of the last step (diagnostics and output).
+struct Contact {
+  std::int32_t first;        ///< particle index, or −1 − wall index for a wall contact
+  std::int32_t second;       ///< particle index
+  Vec2 point;                ///< force point, m
+  Vec2 normal;               ///< unit, first → second
+  double area;               ///< m²
+  double normal_force;       ///< N/m on the second body along normal
+  double tangential_force;   ///< N/m on the second body along perp(normal)
+};
+
+class Simulation {
+ public:
+  /// Throws std::invalid_argument for an empty particle list, non-positive masses, a non-positive dt, or
+  /// particles with more than geometry::kMaxVertices vertices.
+  Simulation(std::vector<Particle> particles, Parameters params);
+
+  /// One Gear BDF2 predictor–corrector step of dt. Throws BlowUpError (the state is that of the failed step).
+  void step();
+
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_count_; }
+  double dt() const { return dt_; }
+  const Parameters& parameters() const { return params_; }
+  const std::vector<Particle>& particles() const { return particles_; }
+
+  /// External loads (e.g. fluid forces), N/m and N·m/m per particle, added to the contact forces in every
+  /// following step until replaced. Sizes must equal particles().size() (std::invalid_argument otherwise).
+  void set_external_loads(std::span<const Vec2> forces, std::span<const double> torques);
+  /// Wall (dummy) velocities at time t.
+  WallVelocities wall_velocities(double t) const { return dem::wall_velocities(params_.tapping, t); }
+
+  // --- diagnostics of the last force evaluation ---
+  std::span<const Contact> contacts() const { return contacts_; }
+  std::size_t contact_count() const { return contacts_.size(); }
+  /// Forces of the particles on the walls (floor, left, right, lid), N/m.
+  const WallForces& wall_forces() const { return wall_forces_; }
+  /// Σ ½·m·v² + ½·I·ω², J/m.
+  double kinetic_energy() const;
+  /// Gravitational, Σ −m·g·x, J/m (zero at the origin).
+  double potential_energy() const;
+  /// Mass-weighted mean of the centroids, m.
+  Vec2 centre_of_mass() const;
+  /// Sum of the contacts over all steps so far (for contacts per second).
+  std::int64_t contacts_evaluated() const { return contacts_evaluated_; }
+
+ private:
+  struct ContactHistory {
+    std::uint64_t key;  ///< first·2³² + second, walls as first = N + wall index
+    double area;        ///< overlap area of the last evaluation, m²
+    double spring;      ///< tangential spring force, N/m
+  };
+
+  void update_world_outlines();
+  void evaluate_forces(double t, bool initial);
+  void add_pair_contacts(std::int32_t i, double dt_spring, double t_rate);
+  void add_wall_contacts(std::int32_t i, const WallVelocities& walls, double dt_spring);
+  const ContactHistory* previous(std::uint64_t key);
+  void apply(std::int32_t first, std::int32_t second, const ContactGeometry& g, const ContactLawResult& f);
+  void check_state() const;
+  std::span<const Vec2> outline(std::int32_t i) const;
+
+  Parameters params_;
+  double dt_ = 0.0;
+  double time_ = 0.0;
+  std::int64_t step_count_ = 0;
+  std::int64_t contacts_evaluated_ = 0;
+
+  std::vector<Particle> particles_;
+  std::vector<Nordsieck> state_;
+  std::vector<double> radius_;          ///< bounding-circle radius about the centroid, m
+  std::vector<double> area_;            ///< particle area, m²
+  double max_radius_ = 0.0;
+  double velocity_limit_ = 0.0;         ///< sqrt(Y/ρ), m/s
+
+  // Per-step work arrays (predicted state).
+  std::vector<Vec2> position_, velocity_;
+  std::vector<double> angle_, angular_velocity_;
+  std::vector<Vec2> world_;             ///< world outlines, particle i owns [offset_[i], offset_[i+1])
+  std::vector<std::int32_t> offset_;
+  std::vector<Vec2> force_;
+  std::vector<double> torque_;
+  std::vector<Vec2> external_force_;
+  std::vector<double> external_torque_;
+
+  CellList cells_;
+  std::vector<ContactHistory> history_, next_history_;
+  std::size_t history_cursor_ = 0;
+  std::vector<Contact> contacts_;
+  WallForces wall_forces_{};
+};
+
+}  // namespace cosim::dem

@@ -1,0 +1,297 @@
+#include "cosim/dem/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace cosim::dem {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// An overlap above this fraction of a particle's area is far outside the model's validity (blow-up).
+constexpr double kMaxOverlapFraction = 0.25;
+
+std::uint64_t pair_key(std::int32_t first, std::int32_t second) {
+  return (static_cast<std::uint64_t>(first) << 32) | static_cast<std::uint32_t>(second);
+}
+
+std::string describe(std::int64_t step, double t, std::int32_t particle, const std::string& what, double dt) {
+  std::ostringstream out;
+  out << "DEM blow-up at step " << step << " (t = " << t << " s), particle " << particle << ": " << what
+      << "; the time step dt = " << dt << " s is too large for these contacts (or the scenario is unphysical): "
+      << "try time.dt <= " << dt / 4 << " s";
+  return out.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(std::vector<Particle> particles, Parameters params)
+    : params_(std::move(params)), particles_(std::move(particles)) {
+  const std::size_t n = particles_.size();
+  if (n == 0) throw std::invalid_argument("DEM: no particles");
+  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) - kWallCount)
+    throw std::invalid_argument("DEM: too many particles");
+  for (std::size_t i = 0; i < n; ++i) {
+    const Particle& p = particles_[i];
+    if (!(p.mass > 0.0) || !(p.inertia > 0.0))
+      throw std::invalid_argument("DEM: particle " + std::to_string(i) + " has non-positive mass or inertia");
+    if (p.body.size() < 3 || p.body.size() > geometry::kMaxVertices)
+      throw std::invalid_argument("DEM: particle " + std::to_string(i) + " has " + std::to_string(p.body.size()) +
+                                  " vertices (3.." + std::to_string(geometry::kMaxVertices) + " supported)");
+  }
+  dt_ = params_.dt ? *params_.dt : stable_time_step(particles_, params_.material, params_.dt_safety);
+  if (!(dt_ > 0.0) || !std::isfinite(dt_)) throw std::invalid_argument("DEM: dt must be > 0");
+  velocity_limit_ = std::sqrt(params_.material.young / params_.material.density);
+
+  state_.resize(n);
+  radius_.resize(n);
+  area_.resize(n);
+  offset_.assign(1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Particle& p = particles_[i];
+    state_[i].r0 << p.position, p.angle;
+    state_[i].r1 << dt_ * p.velocity, dt_ * p.angular_velocity;
+    double r2 = 0.0;
+    for (const Vec2& v : p.body) r2 = std::max(r2, v.squaredNorm());
+    radius_[i] = std::sqrt(r2);
+    max_radius_ = std::max(max_radius_, radius_[i]);
+    area_[i] = geometry::area(p.body);
+    offset_.push_back(offset_.back() + static_cast<std::int32_t>(p.body.size()));
+  }
+  world_.resize(static_cast<std::size_t>(offset_.back()));
+  position_.resize(n);
+  velocity_.resize(n);
+  angle_.resize(n);
+  angular_velocity_.resize(n);
+  force_.resize(n);
+  torque_.resize(n);
+  external_force_.assign(n, Vec2::Zero());
+  external_torque_.assign(n, 0.0);
+
+  // Initial force evaluation: fills the contact history (overlap areas, so an initially overlapping packing sees
+  // no spurious dA/dt) and the Nordsieck r2 = dt²/2·a(0), without which the first step is only first order.
+  for (std::size_t i = 0; i < n; ++i) {
+    position_[i] = particles_[i].position;
+    velocity_[i] = particles_[i].velocity;
+    angle_[i] = particles_[i].angle;
+    angular_velocity_[i] = particles_[i].angular_velocity;
+  }
+  update_world_outlines();
+  evaluate_forces(time_, true);
+  for (std::size_t i = 0; i < n; ++i) {
+    state_[i].r2 << 0.5 * dt_ * dt_ * force_[i] / particles_[i].mass, 0.5 * dt_ * dt_ * torque_[i] / particles_[i].inertia;
+  }
+}
+
+void Simulation::set_external_loads(std::span<const Vec2> forces, std::span<const double> torques) {
+  if (forces.size() != particles_.size() || torques.size() != particles_.size())
+    throw std::invalid_argument("DEM: external loads for " + std::to_string(forces.size()) + " forces and " +
+                                std::to_string(torques.size()) + " torques, but there are " +
+                                std::to_string(particles_.size()) + " particles");
+  std::copy(forces.begin(), forces.end(), external_force_.begin());
+  std::copy(torques.begin(), torques.end(), external_torque_.begin());
+}
+
+std::span<const Vec2> Simulation::outline(std::int32_t i) const {
+  return {world_.data() + offset_[i], static_cast<std::size_t>(offset_[i + 1] - offset_[i])};
+}
+
+void Simulation::update_world_outlines() {
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = std::cos(angle_[i]), s = std::sin(angle_[i]);
+    const Vec2 x = position_[i];
+    Vec2* out = world_.data() + offset_[i];
+    for (const Vec2& v : particles_[i].body) *out++ = Vec2(x.x() + c * v.x() - s * v.y(), x.y() + s * v.x() + c * v.y());
+  }
+}
+
+const Simulation::ContactHistory* Simulation::previous(std::uint64_t key) {
+  while (history_cursor_ < history_.size() && history_[history_cursor_].key < key) ++history_cursor_;
+  if (history_cursor_ < history_.size() && history_[history_cursor_].key == key) return &history_[history_cursor_];
+  return nullptr;
+}
+
+void Simulation::evaluate_forces(double t, bool initial) {
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    force_[i] = particles_[i].mass * params_.gravity + external_force_[i];
+    torque_[i] = external_torque_[i];
+  }
+  wall_forces_.fill(Vec2::Zero());
+  contacts_.clear();
+  next_history_.clear();
+  history_cursor_ = 0;
+  cells_.build(position_, max_radius_);
+  const WallVelocities walls = wall_velocities(t);
+  // The initial evaluation only records the state: no spring increment and no geometric dA/dt.
+  const double dt_spring = initial ? 0.0 : dt_;
+  for (std::size_t i = 0; i < n; ++i) {
+    add_pair_contacts(static_cast<std::int32_t>(i), dt_spring, initial ? 0.0 : 1.0 / dt_);
+    add_wall_contacts(static_cast<std::int32_t>(i), walls, dt_spring);
+  }
+  std::swap(history_, next_history_);
+  contacts_evaluated_ += static_cast<std::int64_t>(contacts_.size());
+}
+
+void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inverse_dt) {
+  const Material& mat = params_.material;
+  const Vec2 xi = position_[i];
+  const double ri = radius_[i];
+  cells_.for_each_candidate_above(i, [&](std::int32_t j) {
+    const Vec2 d = position_[j] - xi;
+    const double reach = ri + radius_[j];
+    if (d.squaredNorm() >= reach * reach) return;
+    const geometry::Overlap overlap = geometry::overlap_of(outline(i), outline(j));
+    if (overlap.empty()) return;
+    if (overlap.area > kMaxOverlapFraction * std::min(area_[i], area_[j]))
+      throw BlowUpError(describe(step_count_ + 1, time_ + dt_, j, "overlap with particle " + std::to_string(i) +
+                                 " exceeds a quarter of the particle area", dt_),
+                        step_count_ + 1, j, dt_ / 4);
+    const ContactGeometry g = particle_contact_geometry(overlap, d);
+    const Particle& pi = particles_[i];
+    const Particle& pj = particles_[j];
+    const Vec2 arm_i = g.point - xi, arm_j = g.point - position_[j];
+    const double l1 = arm_i.norm(), l2 = arm_j.norm();
+    const Vec2 vi = velocity_[i] + angular_velocity_[i] * geometry::perp(arm_i);
+    const Vec2 vj = velocity_[j] + angular_velocity_[j] * geometry::perp(arm_j);
+    const std::uint64_t key = pair_key(i, j);
+    const ContactHistory* before = previous(key);
+    const double previous_area = before ? before->area : (inverse_dt == 0.0 ? g.area : 0.0);
+    ContactLawInput in;
+    in.area = g.area;
+    in.area_rate = (g.area - previous_area) * inverse_dt;  // backward difference of the stored overlap
+    in.length = characteristic_length(l1, l2, mat.characteristic_length);
+    in.reduced_mass = pi.mass * pj.mass / (pi.mass + pj.mass);
+    in.tangential_mass = effective_tangential_mass(pi.mass, pj.mass, pi.inertia, pj.inertia, l1, l2);
+    in.tangential_velocity = (vj - vi).dot(geometry::perp(g.normal));
+    in.spring = before ? before->spring : 0.0;
+    in.dt = dt_spring;
+    in.friction = mat.friction;
+    const ContactLawResult f = contact_law(in, mat);
+    next_history_.push_back({key, g.area, f.spring});
+    const Vec2 on_j = f.normal_force * g.normal + f.tangential_force * geometry::perp(g.normal);
+    force_[j] += on_j;
+    force_[i] -= on_j;
+    torque_[j] += geometry::cross(arm_j, on_j);
+    torque_[i] -= geometry::cross(arm_i, on_j);
+    contacts_.push_back({i, j, g.point, g.normal, g.area, f.normal_force, f.tangential_force});
+  });
+}
+
+void Simulation::add_wall_contacts(std::int32_t i, const WallVelocities& walls, double dt_spring) {
+  const Material& mat = params_.material;
+  const Particle& p = particles_[i];
+  const Vec2 x = position_[i];
+  const auto n = static_cast<std::int32_t>(particles_.size());
+  for (std::size_t w = 0; w < kWallCount; ++w) {
+    const Wall wall = static_cast<Wall>(w);
+    if (wall == Wall::lid && !params_.box.lid) continue;
+    const WallPlane plane = wall_plane(wall, params_.box);
+    if ((x - plane.point).dot(plane.normal) >= radius_[i]) continue;
+    const geometry::Overlap overlap = geometry::half_plane_overlap(outline(i), plane.point, plane.normal);
+    if (overlap.empty()) continue;
+    if (overlap.area > kMaxOverlapFraction * area_[i])
+      throw BlowUpError(describe(step_count_ + 1, time_ + dt_, i, "overlap with a wall exceeds a quarter of the particle area", dt_),
+                        step_count_ + 1, i, dt_ / 4);
+    const Vec2 normal = plane.normal;  // wall (first) → particle (second)
+    const Vec2 tangent = geometry::perp(normal);
+    const double chord = overlap.crossings.size() == 2 ? (overlap.crossings[1] - overlap.crossings[0]).norm() : 0.0;
+    const Vec2 arm = overlap.centroid - x;
+    const double l1 = arm.norm();
+    const Vec2 v_surface = walls[wall];
+    const Vec2 v = velocity_[i] + angular_velocity_[i] * geometry::perp(arm);
+    const std::uint64_t key = pair_key(i, n + static_cast<std::int32_t>(w));
+    const ContactHistory* before = previous(key);
+    const bool initial = dt_spring == 0.0;
+    const double previous_area = before ? before->area : (initial ? overlap.area : 0.0);
+    ContactLawInput in;
+    in.area = overlap.area;
+    // dA/dt: the backward difference of the overlap, plus the rate at which the wall's dummy surface velocity
+    // would sweep into the particle along the crossing chord (this is how tapping enters eq. (2)).
+    in.area_rate = (initial ? 0.0 : (overlap.area - previous_area) / dt_) + v_surface.dot(normal) * chord;
+    in.length = wall_characteristic_length(l1, mat.characteristic_length);
+    in.reduced_mass = p.mass;
+    in.tangential_mass = effective_tangential_mass(kInfinity, p.mass, kInfinity, p.inertia, 0.0, l1);
+    in.tangential_velocity = (v - v_surface).dot(tangent);
+    in.spring = before ? before->spring : 0.0;
+    in.dt = dt_spring;
+    in.friction = mat.wall_friction;
+    const ContactLawResult f = contact_law(in, mat);
+    next_history_.push_back({key, overlap.area, f.spring});
+    const Vec2 on_particle = f.normal_force * normal + f.tangential_force * tangent;
+    force_[i] += on_particle;
+    torque_[i] += geometry::cross(arm, on_particle);
+    wall_forces_[w] -= on_particle;
+    contacts_.push_back({-1 - static_cast<std::int32_t>(w), i, overlap.centroid, normal, overlap.area, f.normal_force,
+                         f.tangential_force});
+  }
+}
+
+void Simulation::step() {
+  const std::size_t n = particles_.size();
+  const double inverse_dt = 1.0 / dt_;
+  for (std::size_t i = 0; i < n; ++i) {
+    Nordsieck& s = state_[i];
+    gear_predict(s);
+    position_[i] = s.r0.head<2>();
+    angle_[i] = s.r0.z();
+    velocity_[i] = s.r1.head<2>() * inverse_dt;
+    angular_velocity_[i] = s.r1.z() * inverse_dt;
+  }
+  update_world_outlines();
+  evaluate_forces(time_ + dt_, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    Particle& p = particles_[i];
+    Nordsieck& s = state_[i];
+    gear_correct(s, Eigen::Vector3d(force_[i].x() / p.mass, force_[i].y() / p.mass, torque_[i] / p.inertia), dt_);
+    p.position = s.r0.head<2>();
+    p.angle = s.r0.z();
+    p.velocity = s.r1.head<2>() * inverse_dt;
+    p.angular_velocity = s.r1.z() * inverse_dt;
+  }
+  time_ += dt_;
+  ++step_count_;
+  check_state();
+}
+
+void Simulation::check_state() const {
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Particle& p = particles_[i];
+    const auto index = static_cast<std::int32_t>(i);
+    if (!p.position.allFinite() || !p.velocity.allFinite() || !std::isfinite(p.angle) || !std::isfinite(p.angular_velocity))
+      throw BlowUpError(describe(step_count_, time_, index, "non-finite position or velocity", dt_), step_count_, index, dt_ / 4);
+    const double speed = p.velocity.norm() + std::abs(p.angular_velocity) * radius_[i];
+    if (speed > velocity_limit_) {
+      std::ostringstream what;
+      what << "speed " << speed << " m/s exceeds the continuum sound speed sqrt(Y/rho) = " << velocity_limit_ << " m/s";
+      throw BlowUpError(describe(step_count_, time_, index, what.str(), dt_), step_count_, index, dt_ / 4);
+    }
+  }
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0.0;
+  for (const Particle& p : particles_) e += 0.5 * (p.mass * p.velocity.squaredNorm() + p.inertia * p.angular_velocity * p.angular_velocity);
+  return e;
+}
+
+double Simulation::potential_energy() const {
+  double e = 0.0;
+  for (const Particle& p : particles_) e -= p.mass * params_.gravity.dot(p.position);
+  return e;
+}
+
+Vec2 Simulation::centre_of_mass() const {
+  Vec2 sum = Vec2::Zero();
+  double mass = 0.0;
+  for (const Particle& p : particles_) {
+    sum += p.mass * p.position;
+    mass += p.mass;
+  }
+  return sum / mass;
+}
+
+}  // namespace cosim::dem
