@@ -84,14 +84,16 @@ TEST(ScenarioErrors, MissingRequiredValues) {
             "test.yaml:2:1: box.height: missing required value");
   EXPECT_EQ(error_of(minimal_with("material: {density: 5000, young: 1.0e6}\n", "")),
             "test.yaml:1:1: material: missing required value");
-  EXPECT_EQ(error_of(kMinimal + "tapping: {period: 0.4}\n"), "test.yaml:7:1: tapping.amplitude: missing required value");
+  EXPECT_EQ(error_of(kMinimal + "tapping: {period: 0.4}\n"),
+            "test.yaml:7:1: tapping.amplitude: missing required value");
   EXPECT_EQ(error_of(minimal_with(", position: [0.03, 0.01]", "")),
             "test.yaml:6:7: particles.list[0].position: missing required value");
   EXPECT_EQ(error_of(""), "test.yaml:1:1: (document): the scenario is empty");
 }
 
 TEST(ScenarioErrors, OutOfRangeNumbers) {
-  EXPECT_EQ(error_of(minimal_with("density: 5000", "density: 0")), "test.yaml:3:12: material.density: must be > 0, got 0");
+  EXPECT_EQ(error_of(minimal_with("density: 5000", "density: 0")),
+            "test.yaml:3:12: material.density: must be > 0, got 0");
   EXPECT_EQ(error_of(minimal_with("{end: 0.5}", "{end: 0.5, dt: -1e-5}")),
             "test.yaml:1:18: time.dt: must be > 0, got -1e-5");
   EXPECT_EQ(error_of(minimal_with("{end: 0.5}", "{end: 0.5, dt_safety: 1.5}")),
@@ -110,24 +112,28 @@ TEST(ScenarioErrors, OutOfRangeNumbers) {
             "test.yaml:7:27: tapping.count: must be an integer >= 1, got 0");
   EXPECT_EQ(error_of(kMinimal + "output: {window: [0.5, 0.4]}\n"),
             "test.yaml:7:10: output.window: must be [t0, t1] with 0 <= t0 < t1, got [0.5, 0.4]");
-  EXPECT_EQ(error_of(kMinimal + "coupling: {every: 0}\n"), "test.yaml:7:12: coupling.every: must be an integer >= 1, got 0");
+  EXPECT_EQ(error_of(kMinimal + "coupling: {every: 0}\n"),
+            "test.yaml:7:12: coupling.every: must be an integer >= 1, got 0");
 }
 
-const std::string kGenerateHead = "time: {end: 1}\nbox: {width: 0.06, height: 0.2}\nmaterial: {density: 5000, young: 1e6}\n";
+const std::string kGenerateHead =
+    "time: {end: 1}\nbox: {width: 0.06, height: 0.2}\nmaterial: {density: 5000, young: 1e6}\n";
 
 TEST(ScenarioErrors, GenerateRanges) {
   EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 0, length_scale: 1e-3, corners: [5, 9]}}\n"),
             "test.yaml:4:24: particles.generate.count: must be an integer >= 1, got 0");
-  EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [2, 9]}}\n"),
-            "test.yaml:4:64: particles.generate.corners[0]: must be an integer >= 3 (a polygon has at least 3 corners), "
-            "got 2");
+  EXPECT_EQ(
+      error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [2, 9]}}\n"),
+      "test.yaml:4:64: particles.generate.corners[0]: must be an integer >= 3 (a polygon has at least 3 corners), "
+      "got 2");
   EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [6, 5]}}\n"),
             "test.yaml:4:67: particles.generate.corners[1]: must be an integer in [min, 1000] = [6, 1000], got 5");
   EXPECT_EQ(error_of(kGenerateHead +
                      "particles: {generate: {count: 5, length_scale: 1e-3, corners: [5, 9], radius_jitter: 0.5}}\n"),
             "test.yaml:4:71: particles.generate.radius_jitter: must be in [0, 0.5), got 0.5");
-  EXPECT_EQ(error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [5, 9], seed: -1}}\n"),
-            "test.yaml:4:71: particles.generate.seed: expected a non-negative integer, got '-1'");
+  EXPECT_EQ(
+      error_of(kGenerateHead + "particles: {generate: {count: 5, length_scale: 1e-3, corners: [5, 9], seed: -1}}\n"),
+      "test.yaml:4:71: particles.generate.seed: expected a non-negative integer, got '-1'");
 }
 
 TEST(ScenarioErrors, PolygonsMustBeSimpleAndConvex) {
@@ -170,9 +176,11 @@ TEST(ScenarioErrors, ExactlyOneParticleSource) {
 }
 
 TEST(ScenarioErrors, FromFileMustExist) {
-  const std::string message = error_of(kGenerateHead + "particles: {from: no-such-packing.h5}\n", {}, "/data/runs/s.yaml");
-  EXPECT_EQ(message, "/data/runs/s.yaml:4:13: particles.from: file '/data/runs/no-such-packing.h5' does not exist "
-                     "(a relative path is relative to the scenario file's folder)");
+  const std::string message =
+      error_of(kGenerateHead + "particles: {from: no-such-packing.h5}\n", {}, "/data/runs/s.yaml");
+  EXPECT_EQ(message,
+            "/data/runs/s.yaml:4:13: particles.from: file '/data/runs/no-such-packing.h5' does not exist "
+            "(a relative path is relative to the scenario file's folder)");
 }
 
 TEST(ScenarioErrors, EndpointsMustParse) {
@@ -183,8 +191,9 @@ TEST(ScenarioErrors, EndpointsMustParse) {
   EXPECT_EQ(coupling("tcp://127.0.0.1"), where + "tcp://127.0.0.1': missing ':<port>'; expected tcp://<host>:<port>");
   EXPECT_EQ(coupling("tcp://localhost:70000"),
             where + "tcp://localhost:70000': the port must be an integer in 1..65535, got '70000'");
-  EXPECT_EQ(coupling("udp://x:1"),
-            where + "udp://x:1': unknown transport 'udp'; expected ipc://<path>, tcp://<host>:<port> or inproc://<name>");
+  EXPECT_EQ(
+      coupling("udp://x:1"),
+      where + "udp://x:1': unknown transport 'udp'; expected ipc://<path>, tcp://<host>:<port> or inproc://<name>");
   EXPECT_EQ(coupling("ipc://"), where + "ipc://': the ipc path is empty");
 }
 
@@ -203,7 +212,8 @@ TEST(ScenarioErrors, YamlSyntaxErrorsCarryYamlCppsPosition) {
 }
 
 TEST(ScenarioErrors, DuplicateKeys) {
-  EXPECT_EQ(error_of(kMinimal + "box: {width: 1, height: 1}\n"), "test.yaml:7:1: box: duplicate key 'box' (first given at line 2)");
+  EXPECT_EQ(error_of(kMinimal + "box: {width: 1, height: 1}\n"),
+            "test.yaml:7:1: box: duplicate key 'box' (first given at line 2)");
 }
 
 TEST(ScenarioErrors, UnreadableFile) {

@@ -1,7 +1,6 @@
 // Loading: every field of a full scenario read back with its value, the defaults, resolved YAML, `from:` paths.
 #include <gtest/gtest.h>
 
-
 #include "cosim/scenario/loader.hpp"
 #include "cosim/scenario/yaml_writer.hpp"
 #include "scenario_test_support.hpp"
@@ -177,7 +176,8 @@ TEST(ScenarioLoad, WallFrictionDefaultsToTheParticleFriction) {
 }
 
 TEST(ScenarioLoad, DefaultsOfOptionalSections) {
-  const std::string yaml = kMinimal + "tapping: {amplitude: 0.1}\nfluid: {density: 1000, viscosity: 1, mesh_size: 1e-3}\n";
+  const std::string yaml =
+      kMinimal + "tapping: {amplitude: 0.1}\nfluid: {density: 1000, viscosity: 1, mesh_size: 1e-3}\n";
   const Scenario s = parse_scenario(yaml, "x.yaml", {});
   ASSERT_TRUE(s.tapping && s.fluid);
   EXPECT_EQ(s.tapping->walls, TappingWalls::bottom);

@@ -26,9 +26,10 @@ TEST(ScenarioOverrides, LaterOverridesWin) {
 }
 
 TEST(ScenarioOverrides, CreateMissingKeysOfAnExistingSection) {
-  const std::string yaml = kMinimal + "tapping: {amplitude: 0.1}\nfluid: {density: 1000, viscosity: 1, mesh_size: 1e-3}\n";
-  const Scenario s = with({"tapping.walls=all", "tapping.amplitude=0.2", "fluid.viscosity=2", "fluid.newton.tolerance=1e-6"},
-                          yaml);
+  const std::string yaml =
+      kMinimal + "tapping: {amplitude: 0.1}\nfluid: {density: 1000, viscosity: 1, mesh_size: 1e-3}\n";
+  const Scenario s =
+      with({"tapping.walls=all", "tapping.amplitude=0.2", "fluid.viscosity=2", "fluid.newton.tolerance=1e-6"}, yaml);
   EXPECT_EQ(s.tapping->walls, TappingWalls::all);
   EXPECT_EQ(s.tapping->amplitude, 0.2);
   EXPECT_EQ(s.fluid->viscosity, 2.0);
@@ -37,8 +38,8 @@ TEST(ScenarioOverrides, CreateMissingKeysOfAnExistingSection) {
 }
 
 TEST(ScenarioOverrides, CreateAWholeSection) {
-  const Scenario s = with({"tapping.amplitude=0.3", "coupling.every=4",
-                           "fluid={density: 1000, viscosity: 1, mesh_size: 1e-3}"});
+  const Scenario s =
+      with({"tapping.amplitude=0.3", "coupling.every=4", "fluid={density: 1000, viscosity: 1, mesh_size: 1e-3}"});
   ASSERT_TRUE(s.tapping.has_value());
   EXPECT_EQ(s.tapping->amplitude, 0.3);
   EXPECT_EQ(s.tapping->period, 0.4);
@@ -71,7 +72,8 @@ TEST(ScenarioOverrides, BadValues) {
   EXPECT_EQ(error_of(kMinimal, {"gravity=[0, down]"}), "--set gravity[1]: expected a number, got 'down'");
   EXPECT_EQ(error_of(kMinimal, {"tapping.amplitude=0.1", "tapping.walls=sides"}),
             "--set tapping.walls: expected one of 'bottom', 'all', got 'sides'");
-  EXPECT_EQ(error_of(kMinimal, {"material.friction="}), "--set material.friction: expected a number, got an empty value");
+  EXPECT_EQ(error_of(kMinimal, {"material.friction="}),
+            "--set material.friction: expected a number, got an empty value");
   EXPECT_EQ(error_of(kMinimal, {"gravity=[0, -1"}),
             "--set gravity: cannot read the value '[0, -1' as YAML: end of sequence flow not found");
   EXPECT_EQ(error_of(kMinimal, {"coupling.fluid_endpoint=tcp://host"}),
@@ -91,7 +93,8 @@ TEST(ScenarioOverrides, ASectionCreatedWithoutItsRequiredKeys) {
 }
 
 TEST(ScenarioOverrides, PathsThatCannotBeWritten) {
-  EXPECT_EQ(error_of(kMinimal + "gravity: [0, -9.81]\n", {"gravity.x=1"}), "--set gravity.x: 'gravity' is a sequence, not a section with keys");
+  EXPECT_EQ(error_of(kMinimal + "gravity: [0, -9.81]\n", {"gravity.x=1"}),
+            "--set gravity.x: 'gravity' is a sequence, not a section with keys");
   EXPECT_EQ(error_of(kMinimal, {"particles.list[3].angle=1"}),
             "--set particles.list[3].angle: index 3 out of range ('particles.list' has 1 items)");
   EXPECT_EQ(error_of(kMinimal, {"box[0]=1"}), "--set box[0]: 'box' is not a sequence, so it has no item [0]");

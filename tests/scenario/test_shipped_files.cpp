@@ -4,7 +4,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "cosim/scenario/loader.hpp"
+#include "scenario_test_support.hpp"
 
 namespace cosim::scenario {
 namespace {
@@ -18,13 +21,24 @@ std::string read_text(const std::filesystem::path& file) {
   return text.str();
 }
 
+// A `particles.from` packing is the product of a `dem prepare` run, not a shipped file: such a scenario is
+// checked with its `from` pointed at an empty stand-in (only the file's existence is checked when loading).
+bool reads_particles_from_a_file(const std::filesystem::path& file) {
+  const YAML::Node root = YAML::LoadFile(file.string());
+  return root.IsMap() && root["particles"].IsMap() && root["particles"]["from"].IsDefined();
+}
+
 TEST(ShippedScenarios, EveryFileInScenariosLoads) {
+  const test::TemporaryFolder folder;
+  const std::filesystem::path stand_in = folder.write("packing.h5", "");
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kScenarios)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
     if (entry.path().extension() != ".yaml") continue;
     ++count;
+    std::vector<std::string> overrides;
+    if (reads_particles_from_a_file(entry.path())) overrides.push_back("particles.from=" + stand_in.string());
     try {
-      (void)load_scenario(entry.path(), {});
+      (void)load_scenario(entry.path(), overrides);
     } catch (const ScenarioError& error) {
       ADD_FAILURE() << error.what();
     }

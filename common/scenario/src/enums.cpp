@@ -9,19 +9,26 @@ std::string_view to_string(TappingWalls value) {
 std::string_view to_string(PulseShape value) {
   return value == PulseShape::half_sine ? "half-sine" : "rectangle";
 }
-std::string_view to_string(FluidTop value) { return value == FluidTop::open ? "open" : "wall"; }
+std::string_view to_string(FluidTop value) {
+  return value == FluidTop::open ? "open" : "wall";
+}
 std::string_view to_string(FluidScheme value) {
   return value == FluidScheme::newton ? "newton" : "semi-implicit";
 }
 std::string_view to_string(CouplingForces value) {
   return value == CouplingForces::hold ? "hold" : "extrapolate";
 }
-std::string_view to_string(FluidSolver value) { return value == FluidSolver::fem ? "fem" : "drag-law"; }
+std::string_view to_string(FluidSolver value) {
+  return value == FluidSolver::fem ? "fem" : "drag-law";
+}
 std::string_view to_string(EndpointTransport value) {
   switch (value) {
-    case EndpointTransport::ipc: return "ipc";
-    case EndpointTransport::tcp: return "tcp";
-    case EndpointTransport::inproc: return "inproc";
+    case EndpointTransport::ipc:
+      return "ipc";
+    case EndpointTransport::tcp:
+      return "tcp";
+    case EndpointTransport::inproc:
+      return "inproc";
   }
   return "ipc";
 }

@@ -58,8 +58,8 @@ Scenario load_scenario(const std::filesystem::path& file, std::span<const std::s
   if (!stream) {
     std::error_code error;
     const bool exists = std::filesystem::exists(file, error);
-    throw ScenarioError(file.string() + ": cannot read: " + (exists ? "permission denied or not a file"
-                                                                        : "no such file"));
+    throw ScenarioError(file.string() +
+                        ": cannot read: " + (exists ? "permission denied or not a file" : "no such file"));
   }
   std::ostringstream text;
   text << stream.rdbuf();

@@ -15,7 +15,7 @@ namespace {
 using Step = std::variant<std::string, std::size_t>;  // a key of a section, or an index of a sequence
 
 struct Override {
-  std::string path;         // as written, e.g. "particles.list[2].angle"
+  std::string path;  // as written, e.g. "particles.list[2].angle"
   std::vector<Step> steps;
   YAML::Node value;
 };
@@ -24,14 +24,17 @@ struct Override {
   throw ScenarioError("--set " + std::string(where) + ": " + std::string(what));
 }
 
-bool is_key_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; }
+bool is_key_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+}
 
 std::vector<Step> parse_path(std::string_view path, std::string_view text) {
   std::vector<Step> steps;
   std::size_t i = 0;
   const auto malformed = [&] {
-    fail(text, "expected key.path=value with keys separated by '.' and optional [index], e.g. "
-               "material.friction=0.1 or particles.list[0].angle=0.5");
+    fail(text,
+         "expected key.path=value with keys separated by '.' and optional [index], e.g. "
+         "material.friction=0.1 or particles.list[0].angle=0.5");
   };
   while (i < path.size()) {
     const std::size_t begin = i;
@@ -86,8 +89,7 @@ std::string describe_kind(const YAML::Node& node) {
 }
 
 // Writes `value` at steps[i..] below `node`, whose key path is `here`.
-void assign(YAML::Node node, const Override& entry, std::size_t i, const std::string& here,
-            Provenance& provenance) {
+void assign(YAML::Node node, const Override& entry, std::size_t i, const std::string& here, Provenance& provenance) {
   const Step& step = entry.steps[i];
   const bool last = i + 1 == entry.steps.size();
   if (const auto* key = std::get_if<std::string>(&step)) {

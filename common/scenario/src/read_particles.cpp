@@ -10,8 +10,8 @@ namespace cosim::scenario::detail {
 namespace {
 
 Generate read_generate(const Value& value) {
-  static constexpr std::string_view kKeys[] = {"count", "length_scale", "corners",     "aspect", "radius_jitter",
-                                               "seed",  "free_stripe",  "spacing",     "settle"};
+  static constexpr std::string_view kKeys[] = {"count", "length_scale", "corners", "aspect", "radius_jitter",
+                                               "seed",  "free_stripe",  "spacing", "settle"};
   const Map map = value.map(kKeys);
   Generate generate;
   const Value count = map.required("count");

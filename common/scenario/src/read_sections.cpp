@@ -67,8 +67,7 @@ Material read_material(const Value& value) {
 }
 
 Tapping read_tapping(const Value& value) {
-  static constexpr std::string_view kKeys[] = {"walls", "amplitude", "duration", "period",
-                                               "shape", "start",     "count"};
+  static constexpr std::string_view kKeys[] = {"walls", "amplitude", "duration", "period", "shape", "start", "count"};
   const Map map = value.map(kKeys);
   Tapping tapping;
   if (const auto walls = map.find("walls")) {
@@ -82,11 +81,13 @@ Tapping read_tapping(const Value& value) {
       period->fail("must be > duration (" + format_number(tapping.duration) + " s), got " + period->text());
     }
   } else if (!(tapping.period > tapping.duration)) {
-    map.required("duration").fail("must be < period (default " + format_number(tapping.period) + " s), got " +
-                                  map.required("duration").text());
+    map.required("duration")
+        .fail("must be < period (default " + format_number(tapping.period) + " s), got " +
+              map.required("duration").text());
   }
   if (const auto shape = map.find("shape")) {
-    tapping.shape = read_choice<PulseShape>(*shape, {{"half-sine", PulseShape::half_sine}, {"rectangle", PulseShape::rectangle}});
+    tapping.shape =
+        read_choice<PulseShape>(*shape, {{"half-sine", PulseShape::half_sine}, {"rectangle", PulseShape::rectangle}});
   }
   if (const auto start = map.find("start")) tapping.start = read_non_negative(*start);
   if (const auto count = map.find("count")) {
@@ -126,8 +127,8 @@ Newton read_newton(const Value& value) {
 }
 
 Fluid read_fluid(const Value& value) {
-  static constexpr std::string_view kKeys[] = {"density",  "viscosity", "core_ratio", "mesh_size",     "min_angle",
-                                               "top",      "scheme",    "newton",     "remesh_quality"};
+  static constexpr std::string_view kKeys[] = {"density", "viscosity", "core_ratio", "mesh_size",     "min_angle",
+                                               "top",     "scheme",    "newton",     "remesh_quality"};
   const Map map = value.map(kKeys);
   Fluid fluid;
   fluid.density = read_positive(map.required("density"));
@@ -137,10 +138,11 @@ Fluid read_fluid(const Value& value) {
   // 33 degrees: Delaunay refinement (CGAL's mesher) is proven to terminate up to 20.7 degrees and does in
   // practice up to about 33; beyond, it may refine forever.
   if (const auto angle = map.find("min_angle")) fluid.min_angle = read_in_interval(*angle, 0.0, false, 33.0, true);
-  if (const auto top = map.find("top")) fluid.top = read_choice<FluidTop>(*top, {{"open", FluidTop::open}, {"wall", FluidTop::wall}});
+  if (const auto top = map.find("top"))
+    fluid.top = read_choice<FluidTop>(*top, {{"open", FluidTop::open}, {"wall", FluidTop::wall}});
   if (const auto scheme = map.find("scheme")) {
-    fluid.scheme =
-        read_choice<FluidScheme>(*scheme, {{"newton", FluidScheme::newton}, {"semi-implicit", FluidScheme::semi_implicit}});
+    fluid.scheme = read_choice<FluidScheme>(
+        *scheme, {{"newton", FluidScheme::newton}, {"semi-implicit", FluidScheme::semi_implicit}});
   }
   if (const auto newton = map.find("newton")) fluid.newton = read_newton(*newton);
   if (const auto quality = map.find("remesh_quality")) {
@@ -161,18 +163,19 @@ Endpoint read_endpoint(const Value& value) {
 Coupling read_coupling(const Value* value) {
   Coupling coupling;
   if (value == nullptr) return coupling;
-  static constexpr std::string_view kKeys[] = {"every",          "forces",           "timeout",
-                                               "fluid_solver",   "drag_coefficient", "dem_executable",
-                                               "fluid_executable", "dem_endpoint",   "fluid_endpoint"};
+  static constexpr std::string_view kKeys[] = {
+      "every",          "forces",           "timeout",      "fluid_solver",  "drag_coefficient",
+      "dem_executable", "fluid_executable", "dem_endpoint", "fluid_endpoint"};
   const Map map = value->map(kKeys);
   if (const auto every = map.find("every")) coupling.every = read_int_at_least(*every, 1);
   if (const auto forces = map.find("forces")) {
-    coupling.forces =
-        read_choice<CouplingForces>(*forces, {{"hold", CouplingForces::hold}, {"extrapolate", CouplingForces::extrapolate}});
+    coupling.forces = read_choice<CouplingForces>(
+        *forces, {{"hold", CouplingForces::hold}, {"extrapolate", CouplingForces::extrapolate}});
   }
   if (const auto timeout = map.find("timeout")) coupling.timeout = read_positive(*timeout);
   if (const auto solver = map.find("fluid_solver")) {
-    coupling.fluid_solver = read_choice<FluidSolver>(*solver, {{"fem", FluidSolver::fem}, {"drag-law", FluidSolver::drag_law}});
+    coupling.fluid_solver =
+        read_choice<FluidSolver>(*solver, {{"fem", FluidSolver::fem}, {"drag-law", FluidSolver::drag_law}});
   }
   if (const auto drag = map.find("drag_coefficient")) coupling.drag_coefficient = read_non_negative(*drag);
   if (const auto dem = map.find("dem_executable")) coupling.dem_executable = dem->string();
@@ -201,8 +204,8 @@ double read_in_interval(const Value& value, double low, bool low_closed, double 
   const bool above = low_closed ? number >= low : number > low;
   const bool below = high_closed ? number <= high : number < high;
   if (!above || !below) {
-    value.fail("must be in " + std::string(low_closed ? "[" : "(") + format_number(low) + ", " +
-               format_number(high) + (high_closed ? "]" : ")") + ", got " + value.text());
+    value.fail("must be in " + std::string(low_closed ? "[" : "(") + format_number(low) + ", " + format_number(high) +
+               (high_closed ? "]" : ")") + ", got " + value.text());
   }
   return number;
 }

@@ -27,8 +27,8 @@ ParticleList read_particle_list(const Value& value);
 
 // Range checks shared by the section readers: each reads a number and fails with
 // "must be <range>, got <text as written>" when it is outside.
-double read_positive(const Value& value);                  ///< > 0
-double read_non_negative(const Value& value);              ///< >= 0
+double read_positive(const Value& value);      ///< > 0
+double read_non_negative(const Value& value);  ///< >= 0
 /// In the interval from `low` to `high`, each end open or closed, e.g. (0, 1].
 double read_in_interval(const Value& value, double low, bool low_closed, double high, bool high_closed);
 

@@ -107,9 +107,13 @@ std::string child_path(std::string_view parent, std::string_view key) {
 Value::Value(const Provenance& provenance, YAML::Node node, std::string path, YAML::Mark mark)
     : provenance_(&provenance), node_(std::move(node)), path_(std::move(path)), mark_(mark) {}
 
-void Value::fail(std::string_view what) const { provenance_->fail(path_, mark_, what); }
+void Value::fail(std::string_view what) const {
+  provenance_->fail(path_, mark_, what);
+}
 
-std::string Value::text() const { return node_.IsScalar() ? node_.Scalar() : std::string(); }
+std::string Value::text() const {
+  return node_.IsScalar() ? node_.Scalar() : std::string();
+}
 
 std::string Value::describe() const {
   if (!node_.IsDefined() || node_.IsNull()) return "an empty value";
@@ -137,8 +141,8 @@ double Value::number() const {
   }
   if (error != std::errc() || end != digits.data() + digits.size()) {
     // YAML's own spellings of infinity and not-a-number are numbers, only not finite ones.
-    static constexpr std::string_view kNonFinite[] = {".inf", "-.inf", "+.inf", ".Inf", "-.Inf", ".INF",
-                                                      "-.INF", ".nan", ".NaN", ".NAN"};
+    static constexpr std::string_view kNonFinite[] = {".inf", "-.inf", "+.inf", ".Inf", "-.Inf",
+                                                      ".INF", "-.INF", ".nan",  ".NaN", ".NAN"};
     if (std::find(std::begin(kNonFinite), std::end(kNonFinite), text) != std::end(kNonFinite)) {
       fail("must be a finite number, got '" + text + "'");
     }
@@ -225,8 +229,9 @@ Map Value::map(std::span<const std::string_view> known_keys) const {
     }
     for (const auto& [earlier, value] : entries) {
       if (earlier == name) {
-        provenance_->fail(path, key.Mark(), "duplicate key '" + name + "' (first given at line " +
-                                                std::to_string(value.mark().line + 1) + ")");
+        provenance_->fail(
+            path, key.Mark(),
+            "duplicate key '" + name + "' (first given at line " + std::to_string(value.mark().line + 1) + ")");
       }
     }
     entries.emplace_back(name, Value(*provenance_, it->second, path, key.Mark()));
@@ -237,7 +242,9 @@ Map Value::map(std::span<const std::string_view> known_keys) const {
 Map::Map(Value self, std::vector<std::pair<std::string, Value>> entries)
     : self_(std::move(self)), entries_(std::move(entries)) {}
 
-bool Map::has(std::string_view key) const { return find(key).has_value(); }
+bool Map::has(std::string_view key) const {
+  return find(key).has_value();
+}
 
 std::optional<Value> Map::find(std::string_view key) const {
   for (const auto& [name, value] : entries_) {

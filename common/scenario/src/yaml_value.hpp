@@ -22,9 +22,9 @@ namespace cosim::scenario::detail {
 
 /// Where the nodes of the tree came from: the scenario file, or a --set override.
 struct Provenance {
-  std::string source_name;                          ///< the scenario file as given, for messages
-  std::vector<std::string> override_paths;          ///< key paths assigned by --set, in order
-  std::map<std::string, std::string> created_by;    ///< section path created by --set -> that override's path
+  std::string source_name;                        ///< the scenario file as given, for messages
+  std::vector<std::string> override_paths;        ///< key paths assigned by --set, in order
+  std::map<std::string, std::string> created_by;  ///< section path created by --set -> that override's path
 
   /// True when the node at `key_path` (or a section above it) was written by a --set override.
   bool from_override(std::string_view key_path) const;
@@ -59,13 +59,13 @@ class Value {
   /// "<path>.<key>: missing required value", located at this node.
   [[noreturn]] void fail_missing(std::string_view key) const;
 
-  double number() const;                 ///< a finite floating-point number
-  std::int64_t integer() const;          ///< a whole number (no fraction, no exponent)
+  double number() const;         ///< a finite floating-point number
+  std::int64_t integer() const;  ///< a whole number (no fraction, no exponent)
   std::uint64_t unsigned_integer() const;
-  bool boolean() const;                  ///< true/false (also yes/no, on/off)
-  std::string string() const;            ///< any non-empty scalar, as written
-  Eigen::Vector2d vector2() const;       ///< [x, y]
-  std::vector<Value> sequence() const;   ///< items located at themselves, paths "<path>[i]"
+  bool boolean() const;                 ///< true/false (also yes/no, on/off)
+  std::string string() const;           ///< any non-empty scalar, as written
+  Eigen::Vector2d vector2() const;      ///< [x, y]
+  std::vector<Value> sequence() const;  ///< items located at themselves, paths "<path>[i]"
   /// A mapping whose keys must all be among `known_keys` (else "unknown key 'x' (did you mean 'y'?)").
   Map map(std::span<const std::string_view> known_keys) const;
 

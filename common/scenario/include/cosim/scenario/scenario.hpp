@@ -25,9 +25,9 @@ namespace cosim::scenario {
 
 /// time: the simulated interval and the time step.
 struct Time {
-  double end = 0.0;            ///< end of the simulated interval, s (> 0, required); runs start at t = 0
-  std::optional<double> dt;    ///< fixed time step, s (> 0); absent: the DEM chooses it from the stiffest contact
-  double dt_safety = 0.1;      ///< factor in (0, 1] applied to the DEM's stable step when dt is absent, 1
+  double end = 0.0;          ///< end of the simulated interval, s (> 0, required); runs start at t = 0
+  std::optional<double> dt;  ///< fixed time step, s (> 0); absent: the DEM chooses it from the stiffest contact
+  double dt_safety = 0.1;    ///< factor in (0, 1] applied to the DEM's stable step when dt is absent, 1
   bool operator==(const Time&) const = default;
 };
 
@@ -41,17 +41,17 @@ struct Box {
 
 /// material: one material for every particle (paper Sec. 2, eqs. (1)-(4)).
 struct Material {
-  double density = 0.0;                    ///< particle density, kg/m^3 (> 0, required); mass per depth = density * area
-  double young = 0.0;                      ///< 2D Young's modulus Y of eq. (1), N/m (> 0, required)
-  double damping = 0.0;                    ///< normal damping constant gamma of eq. (2), dimensionless (>= 0, default 0)
-  double friction = 0.0;                   ///< Coulomb friction coefficient mu between particles (>= 0, default 0), 1
-  double tangential_ratio = 2.0 / 7.0;     ///< Y_t / Y, the tangential modulus of eq. (3) over Y (> 0, default 2/7), 1
-  double wall_friction = 0.0;              ///< Coulomb friction particle-wall (>= 0, default: equal to friction), 1
+  double density = 0.0;                 ///< particle density, kg/m^3 (> 0, required); mass per depth = density * area
+  double young = 0.0;                   ///< 2D Young's modulus Y of eq. (1), N/m (> 0, required)
+  double damping = 0.0;                 ///< normal damping constant gamma of eq. (2), dimensionless (>= 0, default 0)
+  double friction = 0.0;                ///< Coulomb friction coefficient mu between particles (>= 0, default 0), 1
+  double tangential_ratio = 2.0 / 7.0;  ///< Y_t / Y, the tangential modulus of eq. (3) over Y (> 0, default 2/7), 1
+  double wall_friction = 0.0;           ///< Coulomb friction particle-wall (>= 0, default: equal to friction), 1
   bool operator==(const Material&) const = default;
 };
 
-enum class TappingWalls { bottom, all };          ///< YAML: bottom | all
-enum class PulseShape { half_sine, rectangle };   ///< YAML: half-sine | rectangle
+enum class TappingWalls { bottom, all };         ///< YAML: bottom | all
+enum class PulseShape { half_sine, rectangle };  ///< YAML: half-sine | rectangle
 
 /// tapping: a train of velocity pulses given to the walls (paper Sec. 6: the walls do not move, only their
 /// surface velocity, directed +y, is set during a pulse).
@@ -68,12 +68,13 @@ struct Tapping {
 
 /// One rigid convex polygon with its initial state. Used by particles.list and holes.
 struct ParticleSpec {
-  std::vector<Eigen::Vector2d> vertices;       ///< m, body frame, CCW, >= 3, convex; NOT shifted to the centroid
-                                               ///< by the loader (the DEM does that)
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();   ///< m, box frame, where the body frame origin is placed (required)
-  double angle = 0.0;                                   ///< rad, CCW rotation of the body frame (default 0)
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();   ///< m/s (default 0)
-  double angular_velocity = 0.0;                        ///< rad/s, CCW positive (default 0)
+  std::vector<Eigen::Vector2d> vertices;  ///< m, body frame, CCW, >= 3, convex; NOT shifted to the centroid
+                                          ///< by the loader (the DEM does that)
+  Eigen::Vector2d position =
+      Eigen::Vector2d::Zero();  ///< m, box frame, where the body frame origin is placed (required)
+  double angle = 0.0;           ///< rad, CCW rotation of the body frame (default 0)
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s (default 0)
+  double angular_velocity = 0.0;                       ///< rad/s, CCW positive (default 0)
   bool operator==(const ParticleSpec&) const = default;
 };
 using ParticleList = std::vector<ParticleSpec>;  ///< particles: {list: [...]}
@@ -94,23 +95,23 @@ struct Settle {
 
 /// particles: {generate: ...}: random convex polygons on a grid, settled under gravity (paper Sec. 5.1).
 struct Generate {
-  std::int64_t count = 0;              ///< number of particles (>= 1, required)
-  double length_scale = 0.0;           ///< semi-minor axis of the ellipse the corners lie on, m (> 0, required)
-  CornerRange corners;                 ///< [min, max] number of corners (3 <= min <= max, required)
-  double aspect = 1.2;                 ///< semi-major / semi-minor axis (>= 1, default 1.2), 1
-  double radius_jitter = 0.1;          ///< relative random change of each corner's radius ([0, 0.5), default 0.1), 1
-  std::uint64_t seed = 1;              ///< random seed (default 1): the same seed gives the same packing
-  double free_stripe = 0.0;            ///< width of the empty stripe along the left and right walls, m (>= 0, default 0)
-  std::optional<double> spacing;       ///< grid pitch, m (> 0); absent: chosen by the generator
-  Settle settle;                       ///< when the settled packing is at rest
+  std::int64_t count = 0;         ///< number of particles (>= 1, required)
+  double length_scale = 0.0;      ///< semi-minor axis of the ellipse the corners lie on, m (> 0, required)
+  CornerRange corners;            ///< [min, max] number of corners (3 <= min <= max, required)
+  double aspect = 1.2;            ///< semi-major / semi-minor axis (>= 1, default 1.2), 1
+  double radius_jitter = 0.1;     ///< relative random change of each corner's radius ([0, 0.5), default 0.1), 1
+  std::uint64_t seed = 1;         ///< random seed (default 1): the same seed gives the same packing
+  double free_stripe = 0.0;       ///< width of the empty stripe along the left and right walls, m (>= 0, default 0)
+  std::optional<double> spacing;  ///< grid pitch, m (> 0); absent: chosen by the generator
+  Settle settle;                  ///< when the settled packing is at rest
   bool operator==(const Generate&) const = default;
 };
 
 /// particles: {from: packing.h5, frame: -1}: the particles of a frame of an earlier run file.
 struct FromFile {
-  std::filesystem::path from;   ///< absolute path of the HDF5 file (resolved against the scenario file's folder)
-  std::string from_text;        ///< the path exactly as written in the scenario (or --set)
-  std::int64_t frame = -1;      ///< frame index; negative counts from the end (default -1 = the last frame)
+  std::filesystem::path from;  ///< absolute path of the HDF5 file (resolved against the scenario file's folder)
+  std::string from_text;       ///< the path exactly as written in the scenario (or --set)
+  std::int64_t frame = -1;     ///< frame index; negative counts from the end (default -1 = the last frame)
   bool operator==(const FromFile&) const = default;
 };
 
@@ -134,54 +135,54 @@ struct Output {
   bool operator==(const Output&) const = default;
 };
 
-enum class FluidTop { open, wall };                  ///< YAML: open | wall
-enum class FluidScheme { newton, semi_implicit };    ///< YAML: newton | semi-implicit
+enum class FluidTop { open, wall };                ///< YAML: open | wall
+enum class FluidScheme { newton, semi_implicit };  ///< YAML: newton | semi-implicit
 
 /// fluid.newton: the Newton iteration of the implicit Navier-Stokes step.
 struct Newton {
-  double tolerance = 1.0e-8;   ///< relative residual norm at which Newton stops (> 0, default 1e-8), 1
-  int max_iterations = 10;     ///< (>= 1, default 10)
+  double tolerance = 1.0e-8;  ///< relative residual norm at which Newton stops (> 0, default 1e-8), 1
+  int max_iterations = 10;    ///< (>= 1, default 10)
   bool operator==(const Newton&) const = default;
 };
 
 /// fluid: the incompressible Newtonian fluid in the pore space (paper Sec. 3, eq. (5)). Absent: a dry run.
 struct Fluid {
-  double density = 0.0;                    ///< fluid density rho_f, kg/m^3 (> 0, required)
-  double viscosity = 0.0;                  ///< dynamic viscosity mu_f, Pa s (> 0, required)
-  double core_ratio = 0.72;                ///< particle core = particle scaled about its centroid by this ((0, 1], default 0.72), 1
-  double mesh_size = 0.0;                  ///< target triangle edge length, m (> 0, required)
-  double min_angle = 25.0;                 ///< minimum triangle angle, DEGREES ((0, 33], default 25)
-  FluidTop top = FluidTop::open;           ///< top boundary: open (zero traction) or wall (no slip) (default open)
+  double density = 0.0;      ///< fluid density rho_f, kg/m^3 (> 0, required)
+  double viscosity = 0.0;    ///< dynamic viscosity mu_f, Pa s (> 0, required)
+  double core_ratio = 0.72;  ///< particle core = particle scaled about its centroid by this ((0, 1], default 0.72), 1
+  double mesh_size = 0.0;    ///< target triangle edge length, m (> 0, required)
+  double min_angle = 25.0;   ///< minimum triangle angle, DEGREES ((0, 33], default 25)
+  FluidTop top = FluidTop::open;             ///< top boundary: open (zero traction) or wall (no slip) (default open)
   FluidScheme scheme = FluidScheme::newton;  ///< time discretisation of the convection term (default newton)
-  Newton newton;                           ///< Newton settings (used when scheme is newton)
-  double remesh_quality = 0.2;             ///< re-mesh when the worst triangle quality drops below ((0, 1), default 0.2), 1
+  Newton newton;                             ///< Newton settings (used when scheme is newton)
+  double remesh_quality = 0.2;  ///< re-mesh when the worst triangle quality drops below ((0, 1), default 0.2), 1
   bool operator==(const Fluid&) const = default;
 };
 
-enum class CouplingForces { hold, extrapolate };   ///< YAML: hold | extrapolate
-enum class FluidSolver { fem, drag_law };          ///< YAML: fem | drag-law
+enum class CouplingForces { hold, extrapolate };  ///< YAML: hold | extrapolate
+enum class FluidSolver { fem, drag_law };         ///< YAML: fem | drag-law
 enum class EndpointTransport { ipc, tcp, inproc };
 
 /// A ZeroMQ endpoint, parsed and validated: ipc://<path>, tcp://<host>:<port> or inproc://<name>.
 struct Endpoint {
-  std::string uri;                ///< the whole endpoint as written, e.g. "tcp://127.0.0.1:5555" (pass this to ZeroMQ)
+  std::string uri;  ///< the whole endpoint as written, e.g. "tcp://127.0.0.1:5555" (pass this to ZeroMQ)
   EndpointTransport transport = EndpointTransport::ipc;
-  std::string address;            ///< the path (ipc), the host (tcp) or the name (inproc); never empty
-  int port = 0;                   ///< 1..65535 for tcp, 0 otherwise
+  std::string address;  ///< the path (ipc), the host (tcp) or the name (inproc); never empty
+  int port = 0;         ///< 1..65535 for tcp, 0 otherwise
   bool operator==(const Endpoint&) const = default;
 };
 
 /// coupling: how the coupler joins the DEM and the fluid. Every key has a default, so this is always present.
 struct Coupling {
-  int every = 1;                                   ///< fluid solve every this many DEM steps (>= 1, default 1)
-  CouplingForces forces = CouplingForces::hold;    ///< fluid forces between solves: held or linearly extrapolated
-  double timeout = 30.0;                           ///< peer receive timeout, s (> 0, default 30)
-  FluidSolver fluid_solver = FluidSolver::fem;     ///< fem: the FEM fluid process; drag-law: the coupler's drag law
-  double drag_coefficient = 0.0;                   ///< linear drag F = -c v used by drag-law, N s/m^2 per m depth (>= 0, default 0)
-  std::optional<std::string> dem_executable;       ///< absent: `dem` next to the coupler
-  std::optional<std::string> fluid_executable;     ///< absent: `fluid` next to the coupler
-  std::optional<Endpoint> dem_endpoint;            ///< absent: chosen by the coupler
-  std::optional<Endpoint> fluid_endpoint;          ///< absent: chosen by the coupler
+  int every = 1;                                 ///< fluid solve every this many DEM steps (>= 1, default 1)
+  CouplingForces forces = CouplingForces::hold;  ///< fluid forces between solves: held or linearly extrapolated
+  double timeout = 30.0;                         ///< peer receive timeout, s (> 0, default 30)
+  FluidSolver fluid_solver = FluidSolver::fem;   ///< fem: the FEM fluid process; drag-law: the coupler's drag law
+  double drag_coefficient = 0.0;  ///< linear drag F = -c v used by drag-law, N s/m^2 per m depth (>= 0, default 0)
+  std::optional<std::string> dem_executable;    ///< absent: `dem` next to the coupler
+  std::optional<std::string> fluid_executable;  ///< absent: `fluid` next to the coupler
+  std::optional<Endpoint> dem_endpoint;         ///< absent: chosen by the coupler
+  std::optional<Endpoint> fluid_endpoint;       ///< absent: chosen by the coupler
   bool operator==(const Coupling&) const = default;
 };
 
@@ -196,12 +197,12 @@ struct Scenario {
   Box box;
   Eigen::Vector2d gravity{0.0, -9.81};  ///< m/s^2, any direction (an incline is a rotated gravity)
   Material material;
-  std::optional<Tapping> tapping;       ///< absent: no tapping
+  std::optional<Tapping> tapping;  ///< absent: no tapping
   Particles particles;
   Output output;
-  std::optional<Fluid> fluid;           ///< absent: a dry run
+  std::optional<Fluid> fluid;  ///< absent: a dry run
   Coupling coupling;
-  std::vector<ParticleSpec> holes;      ///< rigid holes for fluid-only runs (`fluid run`); empty: none
+  std::vector<ParticleSpec> holes;  ///< rigid holes for fluid-only runs (`fluid run`); empty: none
 
   bool operator==(const Scenario&) const = default;
 };
