@@ -1,2 +1,40 @@
 # fluid/: the pore-space meshing sub-library (fluid/mesh) and the P2-P1 Navier-Stokes solver.
 add_subdirectory(mesh)
+
+# cosim::fluid — P2-P1 Taylor-Hood Navier-Stokes (paper Sec. 3, eq. (5)), Newton + UMFPACK, surface forces
+# (eqs. (6)-(8)) and the standard benchmarks (docs/fluid.md).
+add_library(cosim_fluid
+  src/structured_mesh.cpp
+  src/reference_element.cpp
+  src/taylor_hood_space.cpp
+  src/sparse_lu.cpp
+  src/system_pattern.cpp
+  src/system_assembly.cpp
+  src/constraints.cpp
+  src/element_kernel.cpp
+  src/navier_stokes_solver.cpp
+  src/surface_forces.cpp
+  src/field_evaluation.cpp
+  src/error_norms.cpp
+  src/project_divergence_free.cpp
+  src/benchmarks/benchmark_registry.cpp
+  src/benchmarks/channel_benchmarks.cpp
+  src/benchmarks/cavity_benchmark.cpp
+  src/benchmarks/kovasznay_benchmark.cpp
+  src/benchmarks/dfg_benchmarks.cpp
+)
+add_library(cosim::fluid ALIAS cosim_fluid)
+target_include_directories(cosim_fluid PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+                                       PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(cosim_fluid
+  PUBLIC cosim::fluid_mesh Eigen3::Eigen
+  PRIVATE SuiteSparse::UMFPACK cosim::options)
+
+# The `fluid` executable: a thin CLI11 dispatcher over sub-commands (bench here; run and serve are registered
+# by their owners in app/run_command.* and app/serve.*).
+add_executable(fluid app/main.cpp app/bench_command.cpp)
+target_link_libraries(fluid PRIVATE cosim::fluid CLI11::CLI11 nlohmann_json::nlohmann_json cosim::version cosim::options)
+# Sub-command registrations by their owners (one line each): target_sources(fluid PRIVATE app/<file>.cpp)
+
+# The moving-domain solver (owned by the mesh engineer): PoreFlow, its field transfer, and `fluid run`.
+target_sources(cosim_fluid PRIVATE src/pore_flow.cpp src/pore_flow_transfer.cpp)

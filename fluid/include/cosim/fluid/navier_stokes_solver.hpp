@@ -1,0 +1,106 @@
+// The time stepper and steady solver for a NavierStokesProblem on a TaylorHoodSpace (paper Sec. 3, eq. (5)).
+//
+// Each step solves the fully coupled system for (u_{n+1}, p_{n+1}) with the pressure as Lagrange multiplier:
+//   ρ M (a0 u_{n+1} + a1 u_n + a2 u_{n−1})/Δt + K u + N(u − w) u − C p = f,    Cᵀ u = 0,
+// with BDF2 coefficients (a0, a1, a2) = ((1+2r)/(1+r), −(1+r), r²/(1+r)), r = Δt_{n+1}/Δt_n (variable step;
+// r = 1 gives eq. (5): 3/2, −2, 1/2), and BDF1 (1, −1, 0) on the first step. The nonlinear system is solved by
+// Newton–Raphson with the full convective Jacobian, or — `Linearization::SemiImplicit` — by one linear (Oseen)
+// solve per step with the convecting velocity extrapolated to t_{n+1}: (1 + r) u_n − r u_{n−1}.
+// Linear systems: UMFPACK; the symbolic factorization is computed once per sparsity pattern and kept (ALE moves
+// and time steps redo only the numeric factorization).
+//
+// Pressure level: if no boundary is TractionFree the pressure is defined up to a constant; the solver pins the
+// pressure at mesh node 0 during the solve and then shifts p to zero mean over Ω.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cosim/fluid/navier_stokes.hpp"
+#include "cosim/fluid/surface_forces.hpp"
+#include "cosim/fluid/taylor_hood_space.hpp"
+
+namespace cosim::fluid {
+
+/// Mesh velocity w at every P2 node (m/s), for ALE steps on a moving mesh.
+using MeshVelocity = std::vector<Eigen::Vector2d>;
+
+enum class Linearization {
+  Newton,        ///< full Jacobian of the convection term, iterate to tolerance
+  SemiImplicit,  ///< one Oseen solve per step, convecting velocity extrapolated (time-dependent runs only)
+};
+
+struct SolverOptions {
+  Linearization linearization = Linearization::Newton;
+  int max_newton_iterations = 20;
+  double absolute_tolerance = 1e-10;  ///< on ‖R‖₂ of the free rows (momentum in N/m, continuity in m²/s)
+  double relative_tolerance = 1e-12;  ///< on ‖R‖₂ / ‖R₀‖₂
+};
+
+/// Wall-clock seconds spent in the phases of one solve (a steady solve or one time step).
+struct PhaseSeconds {
+  double assemble = 0;
+  double factor = 0;  ///< UMFPACK symbolic (first time only) + numeric
+  double solve = 0;   ///< triangular solves
+  double total = 0;
+};
+
+struct StepReport {
+  int newton_iterations = 0;             ///< linear solves done
+  std::vector<double> residual_norms;    ///< ‖R‖₂ before each iteration, and after the last
+  bool converged = false;
+  PhaseSeconds seconds;
+};
+
+/// Nodal fields: velocity at the P2 nodes (m/s), pressure at the mesh nodes (Pa).
+struct FlowState {
+  std::vector<Eigen::Vector2d> velocity;
+  std::vector<double> pressure;
+};
+
+class NavierStokesSolver {
+ public:
+  /// Throws std::invalid_argument if a boundary marker of the mesh has no condition, or a condition names a
+  /// marker the mesh lacks. The space is copied (the solver owns its geometry; ALE moves go through
+  /// `set_mesh_nodes`). Initial state: fluid at rest with p = 0, t = 0.
+  NavierStokesSolver(TaylorHoodSpace space, NavierStokesProblem problem, SolverOptions options = {});
+  ~NavierStokesSolver();
+  NavierStokesSolver(NavierStokesSolver&&) noexcept;
+  NavierStokesSolver& operator=(NavierStokesSolver&&) noexcept;
+
+  /// Steady solve at the current time (Newton, always). Starts from the current state.
+  StepReport solve_steady();
+  /// One step t → t + dt. `mesh_velocity` (P2 nodes; nullptr: fixed mesh) enters the convection as (u − w)·∇u;
+  /// the step is taken on the current node positions (call `set_mesh_nodes` first for an ALE move).
+  /// Throws std::invalid_argument if dt <= 0 or w has the wrong size; std::runtime_error if Newton fails.
+  StepReport advance(double dt, const MeshVelocity* mesh_velocity = nullptr);
+
+  /// Replaces the state (initial condition, or a field transferred after re-meshing). Forgets the BDF history:
+  /// the next step is BDF1.
+  void set_state(const FlowState& state);
+  /// ALE move with unchanged topology: new positions of all P2 nodes (see TaylorHoodSpace::set_p2_nodes).
+  void set_mesh_nodes(std::span<const Eigen::Vector2d> p2_positions);
+  /// Changes a boundary condition (e.g. a hole's rigid-body velocity each coupling step). The kind of
+  /// condition (Dirichlet or not) must stay the same: the sparsity pattern is kept.
+  void set_boundary_condition(int marker, const BoundaryCondition& bc);
+  void set_time(double t);
+
+  double time() const;
+  const TaylorHoodSpace& space() const;
+  const NavierStokesProblem& problem() const;
+  FlowState state() const;
+  std::span<const double> solution() const;  ///< the global dof vector (TaylorHoodSpace numbering)
+
+  /// Force and torque on the body bounded by `marker`, at the current state. The residual-based value uses the
+  /// momentum residual of the last solve (including its time-derivative terms).
+  SurfaceForces surface_forces(int marker, const Eigen::Vector2d& about) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cosim::fluid

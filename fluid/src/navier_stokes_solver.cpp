@@ -1,0 +1,257 @@
+// NavierStokesSolver: BDF1/BDF2 (variable step) time stepping and steady solves with Newton–Raphson or the
+// semi-implicit Oseen step, on the assembly of system_assembly.cpp and UMFPACK (sparse_lu.cpp).
+#include "cosim/fluid/navier_stokes_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "constraints.hpp"
+#include "cosim/fluid/field_evaluation.hpp"
+#include "sparse_lu.hpp"
+#include "surface_forces_internal.hpp"
+#include "system_assembly.hpp"
+
+namespace cosim::fluid {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// BDF coefficients (a0, a1, a2) of du/dt ≈ (a0 u_{n+1} + a1 u_n + a2 u_{n−1})/Δt for step ratio r = Δt/Δt_prev.
+struct BdfCoefficients { double a0, a1, a2; };
+BdfCoefficients bdf1() { return {1.0, -1.0, 0.0}; }
+BdfCoefficients bdf2(double r) { return {(1 + 2 * r) / (1 + r), -(1 + r), r * r / (1 + r)}; }  // eq. (5) at r = 1
+
+double norm_free(const std::vector<double>& r, const std::vector<char>& constrained) {
+  double s = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!constrained[i]) s += r[i] * r[i];
+  }
+  return std::sqrt(s);
+}
+
+}  // namespace
+
+struct NavierStokesSolver::Impl {
+  TaylorHoodSpace space;
+  NavierStokesProblem problem;
+  SolverOptions options;
+  Constraints constraints;
+  SystemPattern pattern;
+  std::unique_ptr<SparseLu> lu;
+  std::vector<double> values, residual, rhs, delta;
+  std::vector<double> x;                              // current state (global dofs)
+  std::vector<Eigen::Vector2d> u_n, u_nm1;            // velocity history at the P2 nodes
+  int history_length = 0;                             // steps available: 0 (no step yet), 1, 2
+  double dt_prev = 0;
+  double t = 0;
+  std::vector<double> last_residual;                  // full residual of the last solve (forces)
+
+  Impl(TaylorHoodSpace s, NavierStokesProblem p, SolverOptions o)
+      : space(std::move(s)), problem(std::move(p)), options(o) {
+    constraints = make_constraints(space, problem.boundary_conditions);
+    pattern = build_system_pattern(space, constraints.constrained);
+    lu = std::make_unique<SparseLu>(pattern.size, pattern.col_start, pattern.row_index);
+    x.assign(static_cast<std::size_t>(space.dof_count()), 0.0);
+    apply_dirichlet_values(space, constraints, problem.boundary_conditions, t, x);
+  }
+
+  std::vector<Eigen::Vector2d> nodal_velocity() const {
+    const int n2 = space.p2_node_count();
+    std::vector<Eigen::Vector2d> u(static_cast<std::size_t>(n2));
+    for (int i = 0; i < n2; ++i) u[static_cast<std::size_t>(i)] = {x[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(n2 + i)]};
+    return u;
+  }
+
+  void shift_pressure_to_zero_mean() {
+    if (constraints.pinned_pressure_dof < 0) return;
+    const double mean = pressure_integral(space, x) / domain_area(space);
+    for (int k = 0; k < space.vertex_count(); ++k) x[static_cast<std::size_t>(space.p_dof(k))] -= mean;
+  }
+
+  /// Newton (or a single Oseen solve if `single_linear_solve`) for the system described by `input` (its
+  /// solution span is bound to x). Dirichlet values at time `t_solve` are imposed first.
+  StepReport solve_nonlinear(AssemblyInput input, double t_solve, bool single_linear_solve) {
+    const auto start = Clock::now();
+    StepReport report;
+    apply_dirichlet_values(space, constraints, problem.boundary_conditions, t_solve, x);
+    input.solution = x;
+    const int max_iterations = single_linear_solve ? 1 : options.max_newton_iterations;
+    double r0 = -1;
+    for (int it = 0;; ++it) {
+      auto t0 = Clock::now();
+      const bool may_solve = it < max_iterations;
+      // Residual (and, if another solve may follow, the Jacobian) at the current iterate.
+      assemble_system(space, pattern, input, residual, nullptr);
+      const double r = norm_free(residual, constraints.constrained);
+      report.residual_norms.push_back(r);
+      if (r0 < 0) r0 = r;
+      const bool converged = r <= options.absolute_tolerance || r <= options.relative_tolerance * r0;
+      if ((converged && it > 0) || (converged && r == 0) || (single_linear_solve && it == 1)) {
+        report.converged = true;
+        report.seconds.assemble += seconds_since(t0);
+        break;
+      }
+      if (!may_solve) {
+        report.seconds.assemble += seconds_since(t0);
+        break;
+      }
+      assemble_system(space, pattern, input, residual, &values);
+      report.seconds.assemble += seconds_since(t0);
+      rhs.assign(residual.size(), 0.0);
+      for (std::size_t i = 0; i < residual.size(); ++i) rhs[i] = constraints.constrained[i] ? 0.0 : -residual[i];
+      t0 = Clock::now();
+      lu->factor(values);
+      report.seconds.factor += seconds_since(t0);
+      t0 = Clock::now();
+      delta.assign(residual.size(), 0.0);
+      lu->solve(rhs, delta);
+      report.seconds.solve += seconds_since(t0);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += delta[i];
+      ++report.newton_iterations;
+    }
+    shift_pressure_to_zero_mean();
+    // The residual at the final state (after the pressure shift, which leaves free rows unchanged) for forces.
+    assemble_system(space, pattern, input, last_residual, nullptr);
+    report.seconds.total = seconds_since(start);
+    return report;
+  }
+};
+
+NavierStokesSolver::NavierStokesSolver(TaylorHoodSpace space, NavierStokesProblem problem, SolverOptions options)
+    : impl_(std::make_unique<Impl>(std::move(space), std::move(problem), options)) {}
+NavierStokesSolver::~NavierStokesSolver() = default;
+NavierStokesSolver::NavierStokesSolver(NavierStokesSolver&&) noexcept = default;
+NavierStokesSolver& NavierStokesSolver::operator=(NavierStokesSolver&&) noexcept = default;
+
+StepReport NavierStokesSolver::solve_steady() {
+  Impl& m = *impl_;
+  AssemblyInput input;
+  input.coefficients = {m.problem.density, m.problem.viscosity, 0.0, true, m.problem.gravity,
+                        &m.problem.body_force, m.t};
+  StepReport report = m.solve_nonlinear(input, m.t, false);
+  if (!report.converged) {
+    throw std::runtime_error("NavierStokesSolver::solve_steady: Newton did not converge in " +
+                             std::to_string(m.options.max_newton_iterations) + " iterations (last residual " +
+                             std::to_string(report.residual_norms.back()) + ")");
+  }
+  return report;
+}
+
+StepReport NavierStokesSolver::advance(double dt, const MeshVelocity* mesh_velocity) {
+  Impl& m = *impl_;
+  if (!(dt > 0)) throw std::invalid_argument("NavierStokesSolver::advance: dt must be > 0, got " + std::to_string(dt));
+  if (mesh_velocity != nullptr && static_cast<int>(mesh_velocity->size()) != m.space.p2_node_count()) {
+    throw std::invalid_argument("NavierStokesSolver::advance: mesh velocity has " +
+                                std::to_string(mesh_velocity->size()) + " entries, expected " +
+                                std::to_string(m.space.p2_node_count()) + " (one per P2 node)");
+  }
+  const std::vector<Eigen::Vector2d> u_now = m.nodal_velocity();
+  if (m.history_length == 0) {
+    m.u_n = u_now;
+    m.history_length = 1;
+  }
+  const bool second_order = m.history_length >= 2;
+  const double r = second_order ? dt / m.dt_prev : 0.0;
+  const BdfCoefficients c = second_order ? bdf2(r) : bdf1();
+  // History term h = (a1 u_n + a2 u_{n−1})/Δt and the extrapolated velocity u* = (1 + r) u_n − r u_{n−1}.
+  std::vector<Eigen::Vector2d> history(m.u_n.size()), extrapolated(m.u_n.size());
+  for (std::size_t i = 0; i < m.u_n.size(); ++i) {
+    const Eigen::Vector2d older = second_order ? m.u_nm1[i] : Eigen::Vector2d::Zero();
+    history[i] = (c.a1 * m.u_n[i] + c.a2 * older) / dt;
+    extrapolated[i] = second_order ? Eigen::Vector2d((1 + r) * m.u_n[i] - r * m.u_nm1[i]) : m.u_n[i];
+  }
+  // Initial guess: the extrapolated velocity (Newton converges in fewer iterations).
+  const int n2 = m.space.p2_node_count();
+  for (int i = 0; i < n2; ++i) {
+    m.x[static_cast<std::size_t>(i)] = extrapolated[static_cast<std::size_t>(i)].x();
+    m.x[static_cast<std::size_t>(n2 + i)] = extrapolated[static_cast<std::size_t>(i)].y();
+  }
+  const double t_new = m.t + dt;
+  const bool semi_implicit = m.options.linearization == Linearization::SemiImplicit;
+  AssemblyInput input;
+  input.convecting = semi_implicit ? &extrapolated : nullptr;
+  input.mesh_velocity = mesh_velocity;
+  input.history = &history;
+  input.coefficients = {m.problem.density, m.problem.viscosity, c.a0 / dt, !semi_implicit, m.problem.gravity,
+                        &m.problem.body_force, t_new};
+  StepReport report = m.solve_nonlinear(input, t_new, semi_implicit);
+  if (!report.converged) {
+    throw std::runtime_error("NavierStokesSolver::advance: Newton did not converge in " +
+                             std::to_string(m.options.max_newton_iterations) + " iterations at t = " +
+                             std::to_string(t_new) + " (last residual " +
+                             std::to_string(report.residual_norms.back()) + ")");
+  }
+  m.u_nm1 = std::move(m.u_n);
+  m.u_n = m.nodal_velocity();
+  m.history_length = 2;
+  m.dt_prev = dt;
+  m.t = t_new;
+  return report;
+}
+
+void NavierStokesSolver::set_state(const FlowState& state) {
+  Impl& m = *impl_;
+  if (static_cast<int>(state.velocity.size()) != m.space.p2_node_count() ||
+      static_cast<int>(state.pressure.size()) != m.space.vertex_count()) {
+    throw std::invalid_argument("NavierStokesSolver::set_state: expected " + std::to_string(m.space.p2_node_count()) +
+                                " velocities and " + std::to_string(m.space.vertex_count()) + " pressures, got " +
+                                std::to_string(state.velocity.size()) + " and " + std::to_string(state.pressure.size()));
+  }
+  const int n2 = m.space.p2_node_count();
+  for (int i = 0; i < n2; ++i) {
+    m.x[static_cast<std::size_t>(i)] = state.velocity[static_cast<std::size_t>(i)].x();
+    m.x[static_cast<std::size_t>(n2 + i)] = state.velocity[static_cast<std::size_t>(i)].y();
+  }
+  for (int k = 0; k < m.space.vertex_count(); ++k) m.x[static_cast<std::size_t>(m.space.p_dof(k))] = state.pressure[static_cast<std::size_t>(k)];
+  m.history_length = 0;
+  m.last_residual.clear();
+}
+
+void NavierStokesSolver::set_mesh_nodes(std::span<const Eigen::Vector2d> p2_positions) {
+  impl_->space.set_p2_nodes(p2_positions);
+  impl_->last_residual.clear();
+}
+
+void NavierStokesSolver::set_boundary_condition(int marker, const BoundaryCondition& bc) {
+  Impl& m = *impl_;
+  const auto it = m.problem.boundary_conditions.find(marker);
+  if (it == m.problem.boundary_conditions.end()) {
+    throw std::invalid_argument("NavierStokesSolver::set_boundary_condition: marker " + std::to_string(marker) +
+                                " has no condition to replace");
+  }
+  if (is_dirichlet(it->second) != is_dirichlet(bc)) {
+    throw std::invalid_argument("NavierStokesSolver::set_boundary_condition: marker " + std::to_string(marker) +
+                                " cannot change between Dirichlet and traction-free (the sparsity pattern is fixed)");
+  }
+  it->second = bc;
+}
+
+void NavierStokesSolver::set_time(double t) { impl_->t = t; }
+double NavierStokesSolver::time() const { return impl_->t; }
+const TaylorHoodSpace& NavierStokesSolver::space() const { return impl_->space; }
+const NavierStokesProblem& NavierStokesSolver::problem() const { return impl_->problem; }
+std::span<const double> NavierStokesSolver::solution() const { return impl_->x; }
+
+FlowState NavierStokesSolver::state() const {
+  const Impl& m = *impl_;
+  FlowState s;
+  s.velocity = m.nodal_velocity();
+  s.pressure.resize(static_cast<std::size_t>(m.space.vertex_count()));
+  for (int k = 0; k < m.space.vertex_count(); ++k) s.pressure[static_cast<std::size_t>(k)] = m.x[static_cast<std::size_t>(m.space.p_dof(k))];
+  return s;
+}
+
+SurfaceForces NavierStokesSolver::surface_forces(int marker, const Eigen::Vector2d& about) const {
+  const Impl& m = *impl_;
+  SurfaceForces f = boundary_integral_forces(m.space, m.x, m.problem.viscosity, marker, about);
+  if (!m.last_residual.empty()) residual_forces(m.space, m.last_residual, marker, about, f);
+  return f;
+}
+
+}  // namespace cosim::fluid

@@ -1,0 +1,217 @@
+// PoreFlow: ALE mesh motion, re-meshing and the Navier–Stokes step in the pore space (see pore_flow.hpp).
+#include "cosim/fluid/pore_flow.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "cosim/fluid/pore_flow_transfer.hpp"
+#include "cosim/fluid/project_divergence_free.hpp"
+
+namespace cosim::fluid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+void validate(const PoreFlowConfig& c, std::size_t pose_count) {
+  auto positive = [](double value, const char* name) {
+    if (!(value > 0) || !std::isfinite(value))
+      throw std::invalid_argument(std::string("PoreFlow: ") + name + " must be > 0, got " + std::to_string(value));
+  };
+  positive(c.width, "width");
+  positive(c.height, "height");
+  positive(c.density, "density");
+  positive(c.viscosity, "viscosity");
+  positive(c.mesh_size, "mesh_size");
+  if (!c.gravity.allFinite()) throw std::invalid_argument("PoreFlow: gravity must be finite");
+  if (c.cores.size() != pose_count)
+    throw std::invalid_argument("PoreFlow: " + std::to_string(c.cores.size()) + " cores but " +
+                                std::to_string(pose_count) + " poses");
+  for (std::size_t i = 0; i < c.cores.size(); ++i)
+    if (c.cores[i].size() < 3 || !(geometry::signed_area(c.cores[i]) > 0))
+      throw std::invalid_argument("PoreFlow: core " + std::to_string(i) +
+                                  " must be a counter-clockwise polygon with >= 3 vertices and positive area");
+}
+
+}  // namespace
+
+struct PoreFlow::Impl {
+  PoreFlowConfig config;
+  std::vector<Eigen::Vector2d> core_centroids_body;  // per core, body frame
+  std::vector<RigidPose> poses;                      // current (t_n)
+  std::unique_ptr<MeshMotion> motion;
+  std::unique_ptr<NavierStokesSolver> solver;
+  int remesh_count = 0;
+  int mesh_version = 0;
+
+  std::vector<int> core_markers() const {
+    std::vector<int> markers;
+    for (std::size_t i = 0; i < config.cores.size(); ++i) markers.push_back(PoreFlowMarkers::core(static_cast<int>(i)));
+    return markers;
+  }
+
+  Domain domain_at(std::span<const RigidPose> at) const {
+    Domain d;
+    d.outer = {{0, 0}, {config.width, 0}, {config.width, config.height}, {0, config.height}};
+    d.outer_markers = {PoreFlowMarkers::kFloor, PoreFlowMarkers::kRight, PoreFlowMarkers::kTop, PoreFlowMarkers::kLeft};
+    for (std::size_t i = 0; i < config.cores.size(); ++i) {
+      geometry::Polygon hole;
+      hole.reserve(config.cores[i].size());
+      for (const auto& b : config.cores[i]) hole.push_back(to_lab(at[i], b));
+      d.holes.push_back(std::move(hole));
+      d.hole_markers.push_back(PoreFlowMarkers::core(static_cast<int>(i)));
+    }
+    return d;
+  }
+
+  // Uniform bound: Delaunay refinement with an angle bound already grades the mesh down to the local feature
+  // size, i.e. into the narrow gaps between neighbouring cores.
+  MeshSizing sizing() const { return {.max_edge = config.mesh_size, .min_angle_deg = config.min_angle_deg}; }
+
+  NavierStokesProblem problem() const {
+    NavierStokesProblem p;
+    p.density = config.density;
+    p.viscosity = config.viscosity;
+    p.gravity = config.gravity;
+    auto wall = [](Eigen::Vector2d v) { return VelocityDirichlet{[v](const Eigen::Vector2d&, double) { return v; }}; };
+    p.boundary_conditions[PoreFlowMarkers::kFloor] = wall(Eigen::Vector2d::Zero());
+    p.boundary_conditions[PoreFlowMarkers::kLeft] = wall(Eigen::Vector2d::Zero());
+    p.boundary_conditions[PoreFlowMarkers::kRight] = wall(Eigen::Vector2d::Zero());
+    if (config.lid) p.boundary_conditions[PoreFlowMarkers::kTop] = wall(Eigen::Vector2d::Zero());
+    else p.boundary_conditions[PoreFlowMarkers::kTop] = TractionFree{};
+    for (std::size_t i = 0; i < config.cores.size(); ++i)
+      p.boundary_conditions[PoreFlowMarkers::core(static_cast<int>(i))] = RigidBodyMotion{.centre = poses[i].position};
+    return p;
+  }
+
+  /// A fresh mesh of the pore space at the current poses, with a new solver and mesh motion.
+  void build(std::span<const RigidPose> at) {
+    Mesh mesh = generate_mesh(domain_at(at), sizing());
+    motion = std::make_unique<MeshMotion>(mesh, core_markers(), at, config.extension);
+    solver = std::make_unique<NavierStokesSolver>(TaylorHoodSpace(std::move(mesh)), problem(), config.solver);
+  }
+
+  /// Re-meshes at the current poses and carries u_n, p_n and the boundary data of t_n over.
+  void remesh() {
+    const NavierStokesSolver& old = *solver;
+    const FlowState old_state = old.state();
+    const auto boundary_conditions = old.problem().boundary_conditions;
+    const double t = old.time();
+    std::unique_ptr<NavierStokesSolver> old_solver = std::move(solver);
+    build(poses);
+    for (const auto& [marker, bc] : boundary_conditions) solver->set_boundary_condition(marker, bc);
+    solver->set_time(t);
+    FlowState state = transfer_state(old_solver->space(), old_state, solver->space());
+    state.velocity = project_divergence_free(solver->space(), state.velocity, boundary_conditions, t);
+    solver->set_state(state);
+    ++remesh_count;
+    ++mesh_version;
+  }
+
+  void set_boundary_data(std::span<const RigidPose> at, std::span<const Eigen::Vector2d> velocities,
+                         std::span<const double> angular_velocities, const WallVelocities& walls) {
+    auto wall = [](Eigen::Vector2d v) { return VelocityDirichlet{[v](const Eigen::Vector2d&, double) { return v; }}; };
+    solver->set_boundary_condition(PoreFlowMarkers::kFloor, wall(walls.floor));
+    solver->set_boundary_condition(PoreFlowMarkers::kLeft, wall(walls.left));
+    solver->set_boundary_condition(PoreFlowMarkers::kRight, wall(walls.right));
+    if (config.lid) solver->set_boundary_condition(PoreFlowMarkers::kTop, wall(walls.lid));
+    for (std::size_t i = 0; i < config.cores.size(); ++i)
+      solver->set_boundary_condition(PoreFlowMarkers::core(static_cast<int>(i)),
+                                     RigidBodyMotion{velocities[i], angular_velocities[i], at[i].position});
+  }
+};
+
+PoreFlow::PoreFlow(PoreFlowConfig config, std::span<const RigidPose> poses) : impl_(std::make_unique<Impl>()) {
+  validate(config, poses.size());
+  auto& m = *impl_;
+  m.config = std::move(config);
+  m.poses.assign(poses.begin(), poses.end());
+  for (const auto& core : m.config.cores) m.core_centroids_body.push_back(geometry::centroid(core));
+  try {
+    m.build(m.poses);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("PoreFlow: the pore space cannot be meshed: ") + e.what());
+  }
+}
+
+PoreFlow::~PoreFlow() = default;
+PoreFlow::PoreFlow(PoreFlow&&) noexcept = default;
+PoreFlow& PoreFlow::operator=(PoreFlow&&) noexcept = default;
+
+PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std::span<const Eigen::Vector2d> velocities,
+                               std::span<const double> angular_velocities, const WallVelocities& walls) {
+  auto& m = *impl_;
+  const std::size_t n = m.config.cores.size();
+  if (poses.size() != n || velocities.size() != n || angular_velocities.size() != n)
+    throw std::invalid_argument("PoreFlow::advance: expected " + std::to_string(n) + " poses and velocities, got " +
+                                std::to_string(poses.size()) + ", " + std::to_string(velocities.size()) + ", " +
+                                std::to_string(angular_velocities.size()));
+  if (!(dt > 0)) throw std::invalid_argument("PoreFlow::advance: dt must be > 0, got " + std::to_string(dt));
+  PoreFlowStep step;
+  const auto start = Clock::now();
+
+  // 1–2. Move the mesh; re-mesh the configuration at t_n first if the moved mesh would be poor.
+  auto phase = Clock::now();
+  std::vector<Eigen::Vector2d> moved = m.motion->moved_nodes(poses);
+  step.remesh_reason = remesh_reason(m.solver->space().mesh(), moved, m.motion->travel(poses), m.config.remesh);
+  step.seconds.mesh_motion += seconds_since(phase);
+  if (step.remesh_reason != RemeshReason::None) {
+    phase = Clock::now();
+    m.remesh();
+    step.seconds.remesh = seconds_since(phase);
+    phase = Clock::now();
+    moved = m.motion->moved_nodes(poses);
+    if (min_shape_quality(m.solver->space().mesh(), moved) <= 0)
+      throw std::runtime_error("PoreFlow::advance: the cores move so far in one step (dt = " + std::to_string(dt) +
+                               " s) that even a fresh mesh inverts; reduce dt");
+    step.seconds.mesh_motion += seconds_since(phase);
+  }
+  phase = Clock::now();
+  step.min_shape_quality = min_shape_quality(m.solver->space().mesh(), moved);
+  const std::vector<Eigen::Vector2d> p2_before = m.solver->space().p2_nodes();
+  const std::vector<Eigen::Vector2d> p2_after = m.solver->space().p2_nodes_for_vertices(moved);
+  const MeshVelocity w = mesh_velocity(p2_before, p2_after, dt);
+  m.solver->set_mesh_nodes(p2_after);
+  m.motion->accept(moved, poses);
+  m.poses.assign(poses.begin(), poses.end());
+  step.seconds.mesh_motion += seconds_since(phase);
+
+  // 3. The Navier–Stokes step on the moved mesh, boundary data of t_{n+1}.
+  m.set_boundary_data(poses, velocities, angular_velocities, walls);
+  const StepReport report = m.solver->advance(dt, &w);
+  step.newton_iterations = report.newton_iterations;
+  step.converged = report.converged;
+  step.seconds.assemble = report.seconds.assemble;
+  step.seconds.factor = report.seconds.factor;
+  step.seconds.solve = report.seconds.solve;
+
+  // 4. Forces and torques on each core about its centroid.
+  step.forces.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    step.forces.push_back(m.solver->surface_forces(PoreFlowMarkers::core(static_cast<int>(i)), core_centroid(static_cast<int>(i))));
+  step.remesh_count = m.remesh_count;
+  step.seconds.total = seconds_since(start);
+  return step;
+}
+
+StepReport PoreFlow::solve_steady() { return impl_->solver->solve_steady(); }
+
+double PoreFlow::time() const { return impl_->solver->time(); }
+int PoreFlow::core_count() const { return static_cast<int>(impl_->config.cores.size()); }
+int PoreFlow::remesh_count() const { return impl_->remesh_count; }
+int PoreFlow::mesh_version() const { return impl_->mesh_version; }
+const TaylorHoodSpace& PoreFlow::space() const { return impl_->solver->space(); }
+FlowState PoreFlow::state() const { return impl_->solver->state(); }
+std::span<const RigidPose> PoreFlow::poses() const { return impl_->poses; }
+const PoreFlowConfig& PoreFlow::config() const { return impl_->config; }
+
+Eigen::Vector2d PoreFlow::core_centroid(int core) const {
+  const auto i = static_cast<std::size_t>(core);
+  return to_lab(impl_->poses.at(i), impl_->core_centroids_body.at(i));
+}
+
+MeshQuality PoreFlow::mesh_quality() const { return measure_quality(impl_->solver->space().mesh()); }
+
+}  // namespace cosim::fluid

@@ -1,0 +1,68 @@
+#include "surface_forces_internal.hpp"
+
+#include "element_geometry.hpp"
+
+namespace cosim::fluid {
+
+namespace {
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+}  // namespace
+
+SurfaceForces boundary_integral_forces(const TaylorHoodSpace& space, std::span<const double> solution,
+                                       double viscosity, int marker, const Eigen::Vector2d& about) {
+  SurfaceForces f;
+  f.about = about;
+  const int n2 = space.p2_node_count();
+  const auto& p2 = space.p2_nodes();
+  static const std::array<Eigen::Vector2d, 3> corners{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0),
+                                                      Eigen::Vector2d(0, 1)};
+  for (const P2BoundaryEdge& be : space.boundary_edges()) {
+    if (be.marker != marker) continue;
+    const int t = be.triangle;
+    const auto& nodes = space.element_nodes(t);
+    const auto& tri = space.mesh().triangles[static_cast<std::size_t>(t)];
+    ElementCoordinates coords;
+    Eigen::Matrix<double, 6, 2> u;
+    for (int a = 0; a < 6; ++a) {
+      const auto node = static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)]);
+      coords.row(a) = p2[node].transpose();
+      u(a, 0) = solution[node];
+      u(a, 1) = solution[node + static_cast<std::size_t>(n2)];
+    }
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k) p(k) = solution[static_cast<std::size_t>(space.p_dof(tri[static_cast<std::size_t>(k)]))];
+    const auto [ci, cj] = reference::kEdgeCorners[static_cast<std::size_t>(be.local_edge)];
+    const Eigen::Vector2d dxi_ds = corners[static_cast<std::size_t>(cj)] - corners[static_cast<std::size_t>(ci)];
+    for (const reference::EdgePoint& q : reference::edge_rule()) {
+      const Eigen::Vector2d xi = reference::edge_point(be.local_edge, q.s);
+      const MappedPoint m = map_point(coords, space.is_curved(t), xi, reference::p2_values(xi), reference::p2_gradients(xi));
+      // The local edge runs corner ci → cj with the element (fluid) on its left; the body's outward normal
+      // (into the fluid) is the tangent turned +90°. n_dl = n · dl.
+      const Eigen::Vector2d tangent = m.jacobian * dxi_ds;  // dx/ds
+      const Eigen::Vector2d n_dl = q.weight * Eigen::Vector2d(-tangent.y(), tangent.x());
+      const double pressure = p.dot(reference::p1_values(xi));
+      const Eigen::Matrix2d grad_u = u.transpose() * m.grad_phi;  // (i, j) = ∂u_i/∂x_j
+      const Eigen::Vector2d fp = -pressure * n_dl;                                          // eq. (6)
+      const Eigen::Vector2d fv = viscosity * (grad_u + grad_u.transpose()) * n_dl;          // eqs. (7)–(8)
+      f.pressure += fp;
+      f.viscous += fv;
+      f.torque_pressure += cross(m.x - about, fp);
+      f.torque_viscous += cross(m.x - about, fv);
+    }
+  }
+  return f;
+}
+
+void residual_forces(const TaylorHoodSpace& space, std::span<const double> residual, int marker,
+                     const Eigen::Vector2d& about, SurfaceForces& f) {
+  f.residual.setZero();
+  f.torque_residual = 0;
+  for (int node : space.boundary_nodes(marker)) {
+    const Eigen::Vector2d r(residual[static_cast<std::size_t>(space.u_dof(node))],
+                            residual[static_cast<std::size_t>(space.v_dof(node))]);
+    f.residual -= r;
+    f.torque_residual -= cross(space.p2_nodes()[static_cast<std::size_t>(node)] - about, r);
+  }
+}
+
+}  // namespace cosim::fluid

@@ -1,0 +1,30 @@
+// Global assembly of the Navier–Stokes residual and Jacobian over all elements (element_kernel.hpp), scattered
+// into the fixed CSC pattern. No allocation inside the element loop.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "element_kernel.hpp"
+#include "system_pattern.hpp"
+
+namespace cosim::fluid {
+
+struct AssemblyInput {
+  std::span<const double> solution;                        ///< current iterate, global numbering
+  /// Velocity that convects, per P2 node; null: the iterate's own velocity (Newton / true residual).
+  const std::vector<Eigen::Vector2d>* convecting = nullptr;
+  const std::vector<Eigen::Vector2d>* mesh_velocity = nullptr;  ///< w per P2 node; null: fixed mesh
+  const std::vector<Eigen::Vector2d>* history = nullptr;        ///< h per P2 node (m/s²); null: zero
+  KernelCoefficients coefficients;
+};
+
+/// residual (size dof_count) receives the full residual, constrained rows included (the caller zeroes them for
+/// the Newton right-hand side; the raw values give the residual-based forces). If `values` is not null it
+/// receives the Jacobian in `pattern`'s layout, constrained diagonals set to 1.
+void assemble_system(const TaylorHoodSpace& space, const SystemPattern& pattern, const AssemblyInput& input,
+                     std::vector<double>& residual, std::vector<double>* values);
+
+}  // namespace cosim::fluid
