@@ -6,6 +6,7 @@ cosim_add_test(NAME test_scenario
     test_overrides.cpp
     test_endpoint.cpp
     test_shipped_files.cpp
+    test_robustness.cpp
   LIBS cosim::scenario yaml-cpp
   LABELS unit
   TIMEOUT 60)

@@ -61,4 +61,51 @@ particles:
     - {vertices: [[-0.001, -0.001], [0.001, -0.001], [0.001, 0.001], [-0.001, 0.001]], position: [0.03, 0.01]}
 )";
 
+// Every section and every key, with values different from the defaults.
+inline const std::string kFull = R"(# every key of every section
+time: {end: 2.5, dt: 2.0e-6, dt_safety: 0.25}
+box: {width: 0.03, height: 0.135, lid: true}
+gravity: [0.5, -9.0]
+material:
+  density: 6000
+  young: 2.0e6
+  damping: 1.5
+  friction: 0.3
+  tangential_ratio: 0.285714
+  wall_friction: 0.1
+tapping: {walls: all, amplitude: 0.1, duration: 2.0e-3, period: 0.5, shape: rectangle, start: 0.05, count: 3}
+particles:
+  list:
+    - vertices: [[0, 0], [0.002, 0], [0.001, 0.0015]]
+      position: [0.01, 0.02]
+      angle: 0.5
+      velocity: [0.1, -0.2]
+      angular_velocity: 3.0
+    - vertices: [[-0.001, -0.001], [-0.001, 0.001], [0.001, 0.001], [0.001, -0.001]]   # clockwise
+      position: [0.02, 0.02]
+output: {file: out/run.h5, interval: 2.0e-3, window: [0.4, 0.402], xdmf: false}
+fluid:
+  density: 1000
+  viscosity: 1.0
+  core_ratio: 0.8
+  mesh_size: 5.0e-4
+  min_angle: 30
+  top: wall
+  scheme: semi-implicit
+  newton: {tolerance: 1.0e-10, max_iterations: 7}
+  remesh_quality: 0.3
+coupling:
+  every: 2
+  forces: extrapolate
+  timeout: 12.5
+  fluid_solver: drag-law
+  drag_coefficient: 0.75
+  dem_executable: /opt/cosim/bin/dem
+  fluid_executable: fluid-debug
+  dem_endpoint: ipc:///tmp/cosim-dem
+  fluid_endpoint: tcp://127.0.0.1:5555
+holes:
+  - {vertices: [[0, 0], [0.01, 0], [0.01, 0.01], [0, 0.01]], position: [0.01, 0.05]}
+)";
+
 }  // namespace cosim::scenario::test

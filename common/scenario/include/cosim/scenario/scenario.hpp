@@ -190,8 +190,9 @@ struct Coupling {
 struct Scenario {
   std::filesystem::path source_path;  ///< the scenario file as given (the source name for parse_scenario)
   std::string resolved_yaml;          ///< the whole scenario after overrides, defaults filled in, as YAML text;
-                                      ///< stored in every output file. Re-parsing it gives the same Scenario
-                                      ///< (particles.from is written as the resolved absolute path).
+                                      ///< stored in every output file. Re-parsing it (same source name) gives
+                                      ///< the same Scenario, bit for bit; particles.from is written as the
+                                      ///< resolved absolute path, so only FromFile::from_text then differs.
 
   Time time;
   Box box;
