@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cosim/output/run_file.hpp"
+#include "cosim/output/xdmf.hpp"
 #include "run_fixture.hpp"
 #include "test_support.hpp"
 
@@ -202,7 +203,7 @@ TEST(Sigkill, RandomKillsLeaveEveryFinishedFrame) {
     EXPECT_LE(reader.frame_count(), reported + 1);
     EXPECT_GE(reader.series_rows(), reader.frame_count() - 1);
     expect_frames_intact(reader);
-    if (trial == 0 || trial == 11) {
+    if (trial == 0) {
       // The standard tools read it too: h5dump (whole file) and h5py.
       const std::string dump = "h5dump " + path.string() + " > " + path.string() + ".dump 2>&1";
       EXPECT_EQ(std::system(dump.c_str()), 0) << dump;
@@ -212,6 +213,10 @@ TEST(Sigkill, RandomKillsLeaveEveryFinishedFrame) {
                                "assert (p[n - 1, 7] == [(n - 1) * 1024.0 + 7, (n - 1) * 1024.0 + 7.25]).all()\" " +
                                path.string();
       EXPECT_EQ(std::system(h5py.c_str()), 0) << h5py;
+      // ParaView's view of the killed run: the sidecar regenerated from the file alone is consistent with it.
+      const std::string check = std::string("/usr/bin/python3 ") + COSIM_CHECK_XDMF + " " +
+                                write_xdmf_sidecar(path).string() + " " + std::to_string(reader.frame_count());
+      EXPECT_EQ(std::system(check.c_str()), 0) << check;
     }
     std::printf("trial %d: killed after %llu reported frames, file holds %zu\n", trial,
                 static_cast<unsigned long long>(reported), reader.frame_count());

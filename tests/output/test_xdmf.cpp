@@ -1,0 +1,113 @@
+// XDMF sidecars: well-formed XML whose every reference names a dataset of the run file with the declared shape
+// (checked by check_xdmf.py with Python's xml module and h5py), rewritten atomically, and regenerated from the file
+// alone identically.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "cosim/output/run_file.hpp"
+#include "cosim/output/xdmf.hpp"
+#include "run_fixture.hpp"
+#include "test_support.hpp"
+
+namespace cosim::output {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::scratch_folder;
+
+bool python_h5py_available() { return std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") == 0; }
+
+int check_xdmf(const std::filesystem::path& xmf, std::size_t frames) {
+  const std::string command = std::string("/usr/bin/python3 ") + COSIM_CHECK_XDMF + " " +
+                              xmf.string() + " " + std::to_string(frames);
+  return std::system(command.c_str());
+}
+
+// Four frames of the two particles, with a fluid mesh (P2 unit square) that is re-meshed before frame 2.
+std::filesystem::path write_coupled_run(const std::filesystem::path& folder) {
+  const auto path = folder / "coupled.h5";
+  const std::vector<Eigen::Vector2d> nodes_a{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0},
+                                             {1, 0.5}, {0.5, 0.5}, {0.5, 1}, {0, 0.5}};
+  const std::vector<std::int64_t> triangles_a{0, 1, 2, 4, 5, 6, 0, 2, 3, 6, 7, 8};
+  const std::vector<Eigen::Vector2d> nodes_b{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.5, 0}, {0.75, 0.25},
+                                             {0.25, 0.25}, {1, 0.5}, {0.75, 0.75}, {0.5, 1}, {0.25, 0.75}, {0, 0.5}};
+  const std::vector<std::int64_t> triangles_b{0, 1, 4, 5, 6, 7, 1, 2, 4, 8, 9, 6,
+                                              2, 3, 4, 10, 11, 9, 3, 0, 4, 12, 7, 11};
+  const std::vector<Eigen::Vector2d> zero2(2, Eigen::Vector2d::Zero());
+  const std::vector<double> zero1(2, 0.0);
+  RunFile run = RunFile::create(path, "coupler", "fluid: {viscosity: 1.0}\n");
+  run.write_particles(testing::two_particles());
+  run.enable_fluid(2);
+  run.write_fluid_mesh({nodes_a, triangles_a, 6, 4});
+  for (int f = 0; f < 4; ++f) {
+    if (f == 2) run.write_fluid_mesh({nodes_b, triangles_b, 6, 5});
+    const auto& nodes = f < 2 ? nodes_a : nodes_b;
+    const std::vector<Eigen::Vector2d> velocity(nodes.size(), Eigen::Vector2d(f, 1));
+    const std::vector<double> pressure(f < 2 ? 4 : 5, 100.0 * f);
+    run.append_fluid_frame({f < 2 ? 0 : 1, nodes, velocity, pressure, zero2, zero2, zero2, zero1});
+    run.append_frame(testing::frame_state(f).view());
+  }
+  return path;
+}
+
+TEST(Xdmf, SidecarIsWellFormedAndReferencesExistingDatasetsWithTheirShapes) {
+  if (!python_h5py_available()) GTEST_SKIP() << "/usr/bin/python3 with h5py (python3-h5py) is not installed";
+  const auto path = write_coupled_run(scratch_folder());
+  const auto xmf = xdmf_path_for(path);
+  EXPECT_EQ(xmf.filename(), "coupled.xmf");
+  ASSERT_TRUE(std::filesystem::exists(xmf));
+  EXPECT_EQ(check_xdmf(xmf, 4), 0);
+  const std::string text = testing::file_bytes(xmf);
+  EXPECT_THAT(text, HasSubstr("TopologyType=\"Mixed\" NumberOfElements=\"2\""));
+  EXPECT_THAT(text, HasSubstr("coupled.h5:/frames/world_vertices"));
+  EXPECT_THAT(text, HasSubstr("TopologyType=\"Triangle\" NumberOfElements=\"4\""));  // the re-meshed frames
+  // The checker must catch a wrong reference (a test that cannot fail is no test).
+  std::string broken = text;
+  broken.replace(broken.find("/frames/velocity"), 16, "/frames/velocitx");
+  testing::write_bytes(path.parent_path() / "broken.xmf", broken);
+  EXPECT_NE(check_xdmf(path.parent_path() / "broken.xmf", 4), 0);
+}
+
+TEST(Xdmf, RegeneratedFromTheFileAloneTheSidecarIsTheSame) {
+  const auto path = write_coupled_run(scratch_folder());
+  const std::string written = testing::file_bytes(xdmf_path_for(path));
+  std::filesystem::remove(xdmf_path_for(path));
+  EXPECT_EQ(write_xdmf_sidecar(path), xdmf_path_for(path));
+  EXPECT_EQ(testing::file_bytes(xdmf_path_for(path)), written);
+}
+
+TEST(Xdmf, AtomicWriteReplacesTheFileAndLeavesNoTemporary) {
+  const auto folder = scratch_folder();
+  write_file_atomically(folder / "a.xmf", "first");
+  write_file_atomically(folder / "a.xmf", "second");
+  EXPECT_EQ(testing::file_bytes(folder / "a.xmf"), "second");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder)) ++files;
+  EXPECT_EQ(files, 1U);
+  EXPECT_THAT(testing::error_of([&] { write_file_atomically(folder / "no" / "b.xmf", "x"); }), HasSubstr("cannot write"));
+}
+
+TEST(Xdmf, ParticlesOnlyDocumentHasOneCollectionWithOneGridPerFrame) {
+  XdmfDescription d;
+  d.h5_file_name = "run.h5";
+  d.frame_times = {0.0, 0.5, 1.0};
+  d.particle_count = 2;
+  d.vertex_count = 7;
+  d.topology_length = 11;
+  d.frame_rows = 3;
+  const std::string text = xdmf_document(d);
+  std::size_t grids = 0;
+  for (std::size_t at = text.find("<Grid Name=\"particles\" GridType=\"Uniform\">"); at != std::string::npos;
+       at = text.find("<Grid Name=\"particles\" GridType=\"Uniform\">", at + 1)) {
+    ++grids;
+  }
+  EXPECT_EQ(grids, 3U);
+  EXPECT_THAT(text, HasSubstr("<Time Value=\"0.5\"/>"));
+  EXPECT_THAT(text, HasSubstr("<DataItem Dimensions=\"3 3\" Format=\"XML\">2 0 0  1 1 1  1 7 2</DataItem>"));
+  EXPECT_EQ(text.find("Name=\"fluid\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cosim::output
