@@ -7,6 +7,7 @@ file(MAKE_DIRECTORY "${COSIM_PROTO_OUT}")  # protobuf_generate needs it to exist
 add_library(cosim_wire STATIC
   src/codec.cpp
   src/channel.cpp
+  src/solver_server.cpp
   "${COSIM_PROTO_DIR}/cosim.proto")
 add_library(cosim::wire ALIAS cosim_wire)
 protobuf_generate(TARGET cosim_wire LANGUAGE cpp

@@ -1,1 +1,16 @@
-# (to be written)
+# The coupler: unit tests of its pure parts, and system tests that run the `coupler` executable against the
+# drag-law fluid and tiny fake DEMs (fake_dem.cpp) that die or hang on purpose.
+cosim_add_test(NAME test_coupler_units SOURCES test_fluid_load_schedule.cpp test_output_schedule.cpp
+  LIBS cosim::coupler LABELS unit TIMEOUT 30)
+
+# Fake DEM peers (no physics but gravity and the coupler's loads).
+foreach(variant "" _dies _hangs)
+  add_executable(fake_dem${variant} fake_dem.cpp)
+  target_link_libraries(fake_dem${variant} PRIVATE cosim::wire cosim::scenario cosim::geometry cosim::options)
+endforeach()
+target_compile_definitions(fake_dem_dies PRIVATE FAKE_DEM_DIE_AT_STEP=5)
+target_compile_definitions(fake_dem_hangs PRIVATE FAKE_DEM_HANG_AT_STEP=5)
+
+cosim_add_test(NAME test_coupler_system SOURCES test_faults.cpp test_drag_law.cpp coupler_harness.cpp
+  LIBS cosim::coupler cosim::output LABELS system TIMEOUT 120)
+add_dependencies(test_coupler_system coupler drag_fluid fake_dem fake_dem_dies fake_dem_hangs)

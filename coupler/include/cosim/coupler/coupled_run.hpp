@@ -1,0 +1,82 @@
+// The coupled time loop (issue #5): a DEM and optionally a fluid, both only through cosim.proto.
+//
+// Staggering (docs/coupling.md has the message sequence): with the DEM at t_n = n·dt and a fluid solve due
+// (n mod k = 0, k = coupling.every, dt_f = k·dt),
+//   1. fluid: StepRequest{time = t_n − dt_f, dt = dt_f, states X^n, V^n, walls W(t_n)} -> loads F(t_n);
+//   2. DEM:   StepRequest{time = t_n, dt, loads F̃(t_{n+1})} -> states X^{n+1}, V^{n+1}, walls W(t_{n+1}),
+// where F̃ is held or extrapolated from the last two fluid solutions (fluid_load_schedule.hpp). The fluid is at
+// rest at t_0 − dt_f: its first solve is an impulsive start to the initial particle velocities.
+// Without a fluid (dry) only step 2 runs, with no loads: the DEM then computes exactly what `dem run` does.
+#pragma once
+
+#include "cosim/coupler/fluid_load_schedule.hpp"
+#include "cosim/coupler/run_observer.hpp"
+#include "cosim/coupler/solver_link.hpp"
+#include "cosim/scenario/scenario.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace cosim::coupler {
+
+/// Wall time of a run by activity, s. dem/fluid are what the solvers report as their own work, mesh the fluid's
+/// mesh motion and re-meshing, messaging the rest of each round trip (encode, transfer, decode).
+struct RunSeconds {
+  double total = 0.0;
+  double dem = 0.0;
+  double fluid = 0.0;
+  double mesh = 0.0;
+  double messaging = 0.0;
+};
+
+class CoupledRun {
+ public:
+  /// @param fluid null for a dry run. Links and observer are not owned and must outlive the run.
+  CoupledRun(const scenario::Scenario& scenario, SolverLink& dem, SolverLink* fluid, RunObserver& observer);
+
+  /// Handshakes (checking kind and capabilities), the DEM's Setup, the fluid's Setup (cores) and the first
+  /// fluid solve; reports the initial state.
+  void start();
+  /// True once time() has reached the end time (within half a step).
+  bool finished() const;
+  /// One DEM step, preceded by a fluid solve when one is due. @pre start() was called.
+  void advance();
+  /// Shuts both solvers down (never throws).
+  void shut_down();
+
+  std::uint64_t step() const { return step_; }
+  double time() const { return time_; }
+  double dt() const { return dem_setup_.dt; }
+  std::uint64_t fluid_steps() const { return fluid_step_; }
+  std::uint64_t remeshes() const { return remeshes_; }
+  const RunSeconds& seconds() const { return seconds_; }
+  const std::vector<wire::ParticleState>& states() const { return states_; }
+  const wire::Setup& dem_setup() const { return dem_setup_; }
+
+ private:
+  void solve_fluid();
+  void report_state();
+  void check_dem_reply(const wire::StepReply& reply, double expected_time) const;
+
+  const scenario::Scenario& scenario_;
+  SolverLink& dem_;
+  SolverLink* fluid_;
+  RunObserver& observer_;
+  int every_;
+  FluidLoadSchedule schedule_;
+
+  wire::Setup dem_setup_;
+  std::vector<wire::ParticleState> states_;
+  std::vector<wire::WallVelocity> walls_;
+  std::vector<wire::FluidLoad> fluid_loads_;
+  std::uint64_t step_ = 0;
+  double time_ = 0.0;
+  std::uint64_t fluid_step_ = 0;
+  std::uint64_t remeshes_ = 0;
+  RunSeconds seconds_;
+};
+
+/// The particle cores: each body-frame outline scaled about its centroid by `core_ratio` (paper Fig. 3).
+wire::Setup cores_of(const wire::Setup& dem_setup, double core_ratio);
+
+}  // namespace cosim::coupler

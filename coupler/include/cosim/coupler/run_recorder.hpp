@@ -1,0 +1,62 @@
+// Writes a coupled run into one HDF5 run file through cosim::output (docs/output.md): the DEM contract
+// (/series, /frames, /particles) from the DEM's states, plus the fluid: per-particle fluid forces every frame
+// (/fluid/force, /fluid/force_pressure, /fluid/force_viscous, /fluid/torque) and, when the fluid provides
+// fields, its mesh versions, velocity and pressure.
+#pragma once
+
+#include "cosim/coupler/run_observer.hpp"
+#include "cosim/output/run_file.hpp"
+#include "cosim/scenario/scenario.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+
+namespace cosim::coupler {
+
+/// When output is written: the initial state, then the first state at or after each multiple of
+/// output.interval, and every state inside output.window (pure value type).
+class OutputSchedule {
+ public:
+  explicit OutputSchedule(const scenario::Output& output) : interval_(output.interval), window_(output.window) {}
+  bool due(double time) const;
+  /// Records that the state at `time` was written.
+  void written(double time);
+
+ private:
+  double interval_;
+  std::optional<scenario::TimeWindow> window_;
+  double next_ = 0.0;  // s, the next multiple of interval due
+};
+
+class RunRecorder final : public RunObserver {
+ public:
+  /// `file` is not owned and must outlive the recorder.
+  RunRecorder(output::RunFile& file, const scenario::Scenario& scenario, bool with_fluid, bool fluid_fields);
+
+  void on_setup(const wire::Setup& dem_setup) override;
+  bool frame_due(std::uint64_t step, double time) const override { return schedule_.due(time); }
+  void on_state(const StepState& state, const wire::FluidFrame* fluid_frame) override;
+
+  std::optional<Eigen::Vector2d> last_com() const { return last_com_; }
+
+ private:
+  void write_fluid(const StepState& state, const wire::FluidFrame* fluid_frame);
+
+  output::RunFile& file_;
+  Eigen::Vector2d gravity_;
+  bool with_fluid_;
+  bool fluid_fields_;
+  OutputSchedule schedule_;
+  std::vector<double> mass_, inertia_;
+  std::optional<Eigen::Vector2d> last_com_;
+  // Fluid forces when the fluid provides no fields (else RunFile::append_fluid_frame writes them).
+  output::AppendableDataset* force_ = nullptr;
+  output::AppendableDataset* force_pressure_ = nullptr;
+  output::AppendableDataset* force_viscous_ = nullptr;
+  output::AppendableDataset* torque_ = nullptr;
+  std::vector<std::array<std::uint32_t, 3>> mesh_triangles_;  // of the last mesh version written
+  std::int64_t mesh_version_ = -1;
+};
+
+}  // namespace cosim::coupler

@@ -1,0 +1,153 @@
+#include "cosim/coupler/run_command.hpp"
+
+#include "cosim/coupler/coupled_run.hpp"
+#include "cosim/coupler/run_recorder.hpp"
+#include "cosim/coupler/solver_link.hpp"
+#include "cosim/coupler/stop_signals.hpp"
+#include "cosim/output/progress.hpp"
+#include "cosim/output/run_file.hpp"
+#include "cosim/output/summary.hpp"
+#include "cosim/scenario/loader.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+namespace cosim::coupler {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A private ipc endpoint for a spawned solver: ipc://<tmp>/cosim-<pid>-<role>.
+std::string private_endpoint(const std::string& role) {
+  return "ipc://" + (std::filesystem::temp_directory_path() /
+                     ("cosim-" + std::to_string(::getpid()) + "-" + role)).string();
+}
+
+/// Starts (or connects to) one solver.
+std::unique_ptr<SolverLink> open_solver(const std::string& role, const std::optional<std::string>& external_endpoint,
+                                        const std::optional<scenario::Endpoint>& scenario_endpoint,
+                                        const std::optional<std::string>& executable, const std::string& default_name,
+                                        const scenario::Coupling& coupling, StopSignals& stop) {
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(coupling.timeout * 1000.0));
+  if (external_endpoint) {
+    spdlog::info("{}: connecting to the solver serving at {}", role, *external_endpoint);
+    return std::make_unique<SolverLink>(role, *external_endpoint, std::nullopt, timeout, &stop);
+  }
+  const std::string endpoint = scenario_endpoint ? scenario_endpoint->uri : private_endpoint(role);
+  const std::filesystem::path program = executable ? std::filesystem::path(*executable) : sibling_executable(default_name);
+  // The solver's idle timeout must outlast the longest wait on the other solver: use 10 coupler timeouts.
+  const std::vector<std::string> args = {"serve", endpoint, "--parent-pid", std::to_string(::getpid()),
+                                         "--idle-timeout", std::to_string(10.0 * coupling.timeout)};
+  auto process = SolverProcess::spawn(program, args, role);
+  spdlog::info("{}: started {} (pid {}) serving at {}", role, program.string(), process.pid(), endpoint);
+  return std::make_unique<SolverLink>(role, endpoint, std::move(process), timeout, &stop);
+}
+
+std::string default_fluid_program(const scenario::Scenario& s) {
+  return s.coupling.fluid_solver == scenario::FluidSolver::drag_law ? "drag_fluid" : "fluid";
+}
+
+std::string where(const CoupledRun& run) {
+  char text[96];
+  std::snprintf(text, sizeof text, "step %llu (t = %.6g s)", static_cast<unsigned long long>(run.step()), run.time());
+  return text;
+}
+
+}  // namespace
+
+int run(const RunCommand& command) {
+  const auto wall_start = Clock::now();
+  StopSignals stop;  // first: every thread started from here on (ZeroMQ's) inherits the blocked mask
+
+  scenario::Scenario scenario;
+  try {
+    scenario = scenario::load_scenario(command.scenario_file, command.overrides);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kExitBadInput;
+  }
+  const bool wet = scenario.fluid.has_value();
+  const auto output_path = command.output.value_or(scenario.output.file);
+
+  std::optional<output::RunFile> file;
+  try {
+    output::RunFileOptions options;
+    options.overwrite = command.force ? output::OverwritePolicy::kOverwrite : output::OverwritePolicy::kRefuse;
+    options.xdmf = scenario.output.xdmf;
+    file.emplace(output::RunFile::create(output_path, "coupler", scenario.resolved_yaml, options));
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kExitBadInput;
+  }
+
+  std::unique_ptr<SolverLink> dem, fluid;
+  std::optional<CoupledRun> run;
+  std::optional<RunRecorder> recorder;
+  int exit_code = kExitOk;
+  try {
+    const auto& c = scenario.coupling;
+    dem = open_solver("dem", command.dem_endpoint, c.dem_endpoint, c.dem_executable, "dem", c, stop);
+    if (wet)
+      fluid = open_solver("fluid", command.fluid_endpoint, c.fluid_endpoint, c.fluid_executable,
+                          default_fluid_program(scenario), c, stop);
+    // The recorder needs to know whether fluid frames carry fields: only known after the handshake, which
+    // CoupledRun::start does; the FEM fluid provides them, the drag law does not.
+    recorder.emplace(*file, scenario, wet, wet && c.fluid_solver == scenario::FluidSolver::fem);
+    run.emplace(scenario, *dem, fluid.get(), *recorder);
+    run->start();
+    output::ProgressReporter progress(dem ? run->dem_setup().end_time : scenario.time.end);
+    while (!run->finished()) {
+      run->advance();
+      progress.update(run->time(), static_cast<std::int64_t>(run->step()));
+    }
+    progress.finish(run->time(), static_cast<std::int64_t>(run->step()));
+    run->shut_down();
+  } catch (const StopRequested& e) {
+    spdlog::warn("{} at {}: stopping the solvers; the output keeps every finished frame", e.what(),
+                 run ? where(*run) : std::string("start-up"));
+    exit_code = kExitInterrupted;
+    if (run) run->shut_down();
+  } catch (const std::exception& e) {
+    spdlog::error("{}{}", run ? where(*run) + ": " : std::string(), e.what());
+    exit_code = kExitSolverFailed;
+    if (dem) dem->kill();
+    if (fluid) fluid->kill();
+  }
+  try {
+    file->close();
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    if (exit_code == kExitOk) exit_code = kExitSolverFailed;
+  }
+
+  const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  output::RunSummary summary;
+  summary.program = "coupler";
+  summary.output_path = output_path.string();
+  summary.wall_time = wall;
+  if (run) {
+    summary.steps = static_cast<std::int64_t>(run->step());
+    summary.simulated_time = run->time();
+    summary.particles = static_cast<std::int64_t>(run->states().size());
+    if (recorder && recorder->last_com()) summary.final_com = recorder->last_com();
+    const auto& s = run->seconds();
+    summary.extra["seconds"] = {{"total", wall}, {"dem", s.dem}, {"fluid", s.fluid}, {"mesh", s.mesh},
+                                {"messaging", s.messaging}};
+    summary.extra["fluid_steps"] = run->fluid_steps();
+    summary.extra["remeshes"] = run->remeshes();
+    summary.extra["coupling_every"] = scenario.coupling.every;
+    summary.extra["exit_code"] = exit_code;
+  }
+  if (command.json)
+    std::cout << output::summary_json_line(summary) << std::endl;
+  else if (exit_code == kExitOk)
+    spdlog::info("{}", output::summary_paragraph(summary));
+  return exit_code;
+}
+
+}  // namespace cosim::coupler
