@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "cosim/scenario/endpoint.hpp"
 
@@ -34,6 +35,11 @@ TEST(Endpoint, Rejected) {
                           "tcp://::1:5555", "tcp://host:", "inproc://", "ipc://", "http://x:80"}) {
     EXPECT_THROW((void)parse_endpoint(bad), std::invalid_argument) << bad;
   }
+}
+
+TEST(Endpoint, IpcPathsFitAUnixSocketAddress) {
+  EXPECT_NO_THROW((void)parse_endpoint("ipc://" + std::string(107, 'a')));
+  EXPECT_THROW((void)parse_endpoint("ipc://" + std::string(108, 'a')), std::invalid_argument);
 }
 
 }  // namespace

@@ -216,12 +216,26 @@ TEST(ScenarioErrors, DuplicateKeys) {
             "test.yaml:7:1: box: duplicate key 'box' (first given at line 2)");
 }
 
+TEST(ScenarioErrors, ADocumentThatIsNotAMapping) {
+  EXPECT_EQ(error_of("just text\n"),
+            "test.yaml:1:1: (document): expected a mapping (a section of keys), got 'just text'");
+  EXPECT_EQ(error_of("just text\n", {"time.end=1"}),
+            "--set time.end: the document is a value ('just text'), not a section with keys");
+}
+
 TEST(ScenarioErrors, UnreadableFile) {
   try {
     (void)load_scenario("/no/such/scenario.yaml", {});
     FAIL() << "no error";
   } catch (const ScenarioError& error) {
     EXPECT_STREQ(error.what(), "/no/such/scenario.yaml: cannot read: no such file");
+  }
+  const test::TemporaryFolder folder;
+  try {
+    (void)load_scenario(folder.path(), {});
+    FAIL() << "no error";
+  } catch (const ScenarioError& error) {
+    EXPECT_EQ(std::string(error.what()), folder.path().string() + ": cannot read: is a directory");
   }
 }
 

@@ -9,6 +9,7 @@ namespace cosim::scenario {
 
 namespace {
 
+constexpr std::size_t kMaxIpcPath = 107;
 constexpr std::string_view kExpected = "expected ipc://<path>, tcp://<host>:<port> or inproc://<name>";
 
 [[noreturn]] void reject(std::string_view uri, std::string_view why) {
@@ -28,6 +29,11 @@ Endpoint parse_endpoint(std::string_view uri) {
   if (scheme == "ipc" || scheme == "inproc") {
     endpoint.transport = scheme == "ipc" ? EndpointTransport::ipc : EndpointTransport::inproc;
     if (rest.empty()) reject(uri, scheme == "ipc" ? "the ipc path is empty" : "the inproc name is empty");
+    // An ipc endpoint is a Unix socket: its path must fit sockaddr_un::sun_path (108 bytes with the NUL on Linux).
+    if (scheme == "ipc" && rest.size() > kMaxIpcPath) {
+      reject(uri, "the ipc path has " + std::to_string(rest.size()) + " characters, more than the " +
+                      std::to_string(kMaxIpcPath) + " a Unix socket path can hold");
+    }
     endpoint.address = std::string(rest);
     return endpoint;
   }

@@ -94,7 +94,8 @@ void assign(YAML::Node node, const Override& entry, std::size_t i, const std::st
   const bool last = i + 1 == entry.steps.size();
   if (const auto* key = std::get_if<std::string>(&step)) {
     if (!node.IsMap() && !node.IsNull()) {
-      fail(entry.path, "'" + here + "' is " + describe_kind(node) + ", not a section with keys");
+      const std::string what = here.empty() ? std::string("the document") : "'" + here + "'";
+      fail(entry.path, what + " is " + describe_kind(node) + ", not a section with keys");
     }
     const std::string path = child_path(here, *key);
     if (last) {
