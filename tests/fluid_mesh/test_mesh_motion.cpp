@@ -64,7 +64,7 @@ RunCounts run(const MovingCores& setup, int steps, const std::function<std::vect
   for (int step = 1; step <= steps; ++step) {
     const std::vector<RigidPose> next = pose_at(step);
     std::vector<Eigen::Vector2d> moved = motion.moved_nodes(next);
-    if (remesh_reason(mesh, moved, motion.max_travel(), criteria) != RemeshReason::None) {
+    if (remesh_reason(mesh, moved, motion.travel(next), criteria) != RemeshReason::None) {
       // Re-mesh the current (valid) configuration, then move the fresh mesh.
       mesh = generate_mesh(setup.domain(motion.poses()), setup.sizing);
       motion = MeshMotion(mesh, setup.markers(), motion.poses(), frame);

@@ -175,11 +175,12 @@ std::span<const RigidPose> MeshMotion::poses() const { return impl_->poses; }
 const std::vector<int>& MeshMotion::hole_markers() const { return impl_->hole_markers; }
 int MeshMotion::factorizations() const { return impl_->factorizations; }
 
-double MeshMotion::max_travel() const {
-  double travel = 0;
-  for (std::size_t i = 0; i < impl_->poses.size(); ++i)
-    travel = std::max(travel, (impl_->poses[i].position - impl_->initial_poses[i].position).norm());
-  return travel;
+double MeshMotion::travel(std::span<const RigidPose> poses) const {
+  if (poses.size() != impl_->initial_poses.size()) throw std::invalid_argument("MeshMotion::travel: size mismatch");
+  double farthest = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    farthest = std::max(farthest, (poses[i].position - impl_->initial_poses[i].position).norm());
+  return farthest;
 }
 
 std::vector<Eigen::Vector2d> mesh_velocity(std::span<const Eigen::Vector2d> before,

@@ -63,8 +63,8 @@ class MeshMotion {
   const std::vector<Eigen::Vector2d>& nodes() const;    ///< current positions, m
   std::span<const RigidPose> poses() const;             ///< current poses
   const std::vector<int>& hole_markers() const;
-  /// Largest distance any hole's centre has moved since the mesh was generated (m).
-  double max_travel() const;
+  /// Largest distance between a hole's position in `poses` and its position when the mesh was generated (m).
+  double travel(std::span<const RigidPose> poses) const;
   int factorizations() const;  ///< numeric factorizations done so far
 
  private:

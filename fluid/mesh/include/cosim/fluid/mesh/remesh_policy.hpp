@@ -25,7 +25,7 @@ enum class RemeshReason { None, Inverted, Quality, Travel };
 
 std::string_view to_string(RemeshReason reason);
 
-/// Why the mesh with nodes at `nodes` must be replaced, or RemeshReason::None. `travel`: MeshMotion::max_travel.
+/// Why the mesh with nodes at `nodes` must be replaced, or RemeshReason::None. `travel`: MeshMotion::travel of the poses `nodes` belong to.
 RemeshReason remesh_reason(const Mesh& mesh, std::span<const Eigen::Vector2d> nodes, double travel,
                            const RemeshCriteria& criteria);
 

@@ -1,0 +1,107 @@
+// PoreFlow, the moving-domain fluid: hydrostatic buoyancy on polygonal cores (exact for P1 pressure), zero
+// torque, and a rotating core that keeps the fluid area through re-meshing.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "cosim/fluid/field_evaluation.hpp"
+#include "cosim/fluid/pore_flow.hpp"
+#include "test_domains.hpp"
+
+namespace cosim::fluid {
+namespace {
+
+using namespace testing;
+
+constexpr double kRho = 1000, kMu = 1.0, kG = 9.81;
+
+/// A 2 cm box with three polygonal cores (a pentagon, a square, a heptagon), body frames about their centroids.
+PoreFlowConfig three_cores(bool lid) {
+  PoreFlowConfig c;
+  c.width = 0.02;
+  c.height = 0.02;
+  c.lid = lid;
+  c.density = kRho;
+  c.viscosity = kMu;
+  c.gravity = {0, -kG};
+  c.mesh_size = 1.0e-3;
+  c.cores = {regular_polygon(5, 2.0e-3, {0, 0}, 0.1), regular_polygon(4, 1.5e-3, {0, 0}, 0.3),
+             regular_polygon(7, 2.5e-3, {0, 0})};
+  return c;
+}
+const std::vector<RigidPose> kPoses{{{0.006, 0.006}, 0.2}, {{0.014, 0.008}, -0.4}, {{0.010, 0.014}, 1.0}};
+
+class Hydrostatics : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Hydrostatics, ForceOnEachCoreIsItsBuoyancyAndTorqueVanishes) {
+  const PoreFlowConfig config = three_cores(GetParam());
+  PoreFlow flow(config, kPoses);
+  const std::vector<Eigen::Vector2d> v(3, Eigen::Vector2d::Zero());
+  const std::vector<double> omega(3, 0.0);
+  PoreFlowStep step;
+  for (int n = 0; n < 3; ++n) step = flow.advance(1e-3, kPoses, v, omega);
+  EXPECT_EQ(step.remesh_count, 0);
+  for (int i = 0; i < 3; ++i) {
+    const double area = geometry::area(config.cores[static_cast<std::size_t>(i)]);
+    const double buoyancy = kRho * kG * area;  // N/m, upward: −ρ g A with g = (0, −9.81)
+    const SurfaceForces& f = step.forces[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d total = f.boundary_integral();
+    EXPECT_NEAR(total.x(), 0, 1e-6 * buoyancy) << "core " << i;
+    EXPECT_NEAR(total.y(), buoyancy, 1e-6 * buoyancy) << "core " << i;
+    EXPECT_NEAR(f.residual.y(), buoyancy, 1e-6 * buoyancy) << "core " << i;
+    const double radius = geometry::bounding_circle(config.cores[static_cast<std::size_t>(i)]).radius;
+    EXPECT_NEAR(f.torque_boundary_integral(), 0, 1e-6 * buoyancy * radius) << "core " << i;
+  }
+  // Fluid at rest: the velocity is round-off.
+  double largest = 0;
+  for (const auto& u : flow.state().velocity) largest = std::max(largest, u.norm());
+  EXPECT_LT(largest, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(OpenTopAndLid, Hydrostatics, ::testing::Values(false, true),
+                         [](const auto& param_info) { return param_info.param ? "Lid" : "OpenTop"; });
+
+TEST(PoreFlow, RotatingCoreKeepsTheFluidAreaThroughRemeshing) {
+  PoreFlowConfig config = three_cores(true);
+  config.cores = {regular_polygon(5, 3.0e-3, {0, 0}, 0.1)};
+  config.mesh_size = 1.5e-3;
+  config.remesh.min_shape_quality = 0.3;
+  config.solver.linearization = Linearization::SemiImplicit;  // Re ≈ ρ ω a² / μ ≈ 0.06: one Oseen solve per step
+  const int steps = 60;
+  const double omega = 2 * std::numbers::pi;  // one turn per second
+  const double dt = 1.0 / steps;              // 6° per step
+  const double exact = config.width * config.height - geometry::area(config.cores[0]);
+  std::vector<RigidPose> poses{{{0.01, 0.01}, 0.0}};
+  PoreFlow flow(config, poses);
+  const std::vector<Eigen::Vector2d> v{Eigen::Vector2d::Zero()};
+  const std::vector<double> w{omega};
+  double worst_area = 0, worst_quality = 1, torque = 0;
+  for (int n = 1; n <= steps; ++n) {
+    poses[0].angle = omega * dt * n;
+    const PoreFlowStep step = flow.advance(dt, poses, v, w);
+    ASSERT_TRUE(step.converged) << "step " << n;
+    worst_area = std::max(worst_area, std::abs(domain_area(flow.space()) - exact) / exact);
+    const MeshQuality q = flow.mesh_quality();
+    EXPECT_EQ(q.inverted_count, 0) << "step " << n;
+    worst_quality = std::min(worst_quality, step.min_shape_quality);
+    torque = step.forces[0].torque_boundary_integral();
+    if (std::getenv("COSIM_VERBOSE"))
+      std::printf("dofs %d triangles %d | step %d: newton %d, remesh %d, motion %.4f remesh %.4f assemble %.4f factor %.4f solve %.4f total %.4f s\n",
+                  flow.space().dof_count(), flow.space().triangle_count(), n, step.newton_iterations, static_cast<int>(step.remesh_reason), step.seconds.mesh_motion,
+                  step.seconds.remesh, step.seconds.assemble, step.seconds.factor, step.seconds.solve,
+                  step.seconds.total);
+  }
+  std::printf("rotating pentagon in PoreFlow: %d steps (one turn), %d re-meshes, worst relative area error %.2e, "
+              "worst shape quality %.3f, final torque %.4g N·m/m\n",
+              steps, flow.remesh_count(), worst_area, worst_quality, torque);
+  EXPECT_LT(worst_area, 1e-10);
+  EXPECT_GT(flow.remesh_count(), 0);
+  EXPECT_GT(worst_quality, 0);
+  EXPECT_LT(torque, 0);  // the fluid resists a counter-clockwise rotation
+}
+
+}  // namespace
+}  // namespace cosim::fluid
