@@ -12,7 +12,6 @@ using test::kFull;
 using test::kMinimal;
 using test::TemporaryFolder;
 
-
 TEST(ScenarioLoad, EveryFieldOfAFullScenario) {
   const Scenario s = parse_scenario(kFull, "scenarios/full.yaml", {});
   EXPECT_EQ(s.source_path, std::filesystem::path("scenarios/full.yaml"));

@@ -63,5 +63,38 @@ TEST(ShippedScenarios, TheReadmeExampleLoadsWithEverySection) {
   EXPECT_TRUE(std::holds_alternative<Generate>(s.particles));
 }
 
+// Every key the loader writes into a resolved scenario is documented in scenarios/README.md, as `key` in the
+// table of its section (or `parent.key` for nested keys such as `newton.tolerance`). Sections are documented
+// by their keys.
+void collect_keys(const YAML::Node& node, const std::string& parent, std::vector<std::string>& keys) {
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      if (!entry.second.IsMap()) keys.push_back(parent.empty() ? key : parent + "." + key);  // a section: its keys
+      collect_keys(entry.second, key, keys);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) collect_keys(item, parent, keys);
+  }
+}
+
+TEST(ShippedScenarios, EveryKeyIsDocumentedInTheReadme) {
+  const std::string readme = read_text(kScenarios / "README.md");
+  const test::TemporaryFolder folder;
+  const std::string from = "particles={from: " + folder.write("p.h5", "").string() + "}";
+  const std::string generate = "particles={generate: {count: 1, length_scale: 1e-3, corners: [5, 9], spacing: 1e-2}}";
+  std::vector<std::string> keys;
+  for (const std::string& particles : {std::string("time.end=1"), from, generate}) {
+    const Scenario s = parse_scenario(test::kFull, "full.yaml", std::vector<std::string>{particles});
+    collect_keys(YAML::Load(s.resolved_yaml), "", keys);
+  }
+  ASSERT_GT(keys.size(), 50u);
+  for (const std::string& key : keys) {
+    const std::string last = key.substr(key.find('.') == std::string::npos ? 0 : key.find('.') + 1);
+    EXPECT_TRUE(readme.find("`" + key + "`") != std::string::npos || readme.find("`" + last + "`") != std::string::npos)
+        << "scenarios/README.md does not document `" << key << "`";
+  }
+}
+
 }  // namespace
 }  // namespace cosim::scenario

@@ -55,7 +55,8 @@ Scenario parse_scenario(std::string_view yaml_text, std::string_view source_name
 
 Scenario load_scenario(const std::filesystem::path& file, std::span<const std::string> overrides) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(file, ignored)) throw ScenarioError(file.string() + ": cannot read: is a directory");
+  if (std::filesystem::is_directory(file, ignored))
+    throw ScenarioError(file.string() + ": cannot read: is a directory");
   std::ifstream stream(file, std::ios::binary);
   if (!stream) {
     std::error_code error;

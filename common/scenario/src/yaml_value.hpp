@@ -15,8 +15,8 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 namespace cosim::scenario::detail {
 
