@@ -129,10 +129,9 @@ Handle& Handle::operator=(Handle&& other) noexcept {
 }
 Handle::~Handle() { reset(); }
 void Handle::reset() {
-  if (id_ >= 0 && closer_ != nullptr) {
-    QuietHdf5Errors quiet;
-    closer_(id_);
-  }
+  // No error guard here (it costs ~10 % of a small append): closing a valid identifier does not fail, and the
+  // public H5File/AppendableDataset calls that close temporaries hold their own guard.
+  if (id_ >= 0 && closer_ != nullptr) closer_(id_);
   id_ = -1;
 }
 }  // namespace detail
@@ -178,8 +177,9 @@ void AppendableDataset::append_raw(const void* values, std::size_t count, Elemen
   start[0] = rows_;
   extent[0] = new_rows;
   H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
-  const hsize_t memory_count = count;
-  detail::Handle memory_space(H5Screate_simple(1, &memory_count, nullptr), H5Sclose);
+  // The memory space has the shape of the file selection: HDF5 then maps whole chunks at once instead of
+  // iterating element by element (a 1-D memory space costs ~20x more in H5S_select_iterate).
+  detail::Handle memory_space(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr), H5Sclose);
   if (H5Dwrite(dataset_.get(), memory_type(type_), memory_space.get(), file_space.get(), H5P_DEFAULT, values) < 0) {
     throw fail("cannot write: " + hdf5_reason());
   }

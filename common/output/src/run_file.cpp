@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <deque>
@@ -107,6 +108,7 @@ struct RunFile::State {
   // The XDMF sidecar.
   XdmfDescription xdmf;
   std::chrono::steady_clock::time_point last_xdmf_write{};
+  std::chrono::duration<double> xdmf_wait{0.0};  // from the last rewrite to the next one
   bool closed = false;
 
   std::string where(std::string_view what) const { return file_name + ": " + std::string(what); }
@@ -141,8 +143,11 @@ struct RunFile::State {
       xdmf.fluid_pressure_rows = static_cast<std::size_t>(fluid->pressure_rows);
       xdmf.fluid_triangle_rows = fluid->mesh_triangles ? fluid->mesh_triangles->values().rows() : 0;
     }
+    const auto start = std::chrono::steady_clock::now();
     write_file_atomically(xdmf_path_for(file.path()), xdmf_document(xdmf));
     last_xdmf_write = std::chrono::steady_clock::now();
+    // The sidecar grows with the frames: keep its rewrites under ~5 % of the run's wall time.
+    xdmf_wait = std::max<std::chrono::duration<double>>(options.xdmf_rewrite_interval, 20 * (last_xdmf_write - start));
   }
 };
 
@@ -339,7 +344,7 @@ void RunFile::append_frame(const ParticleFrame& frame) {
   s.xdmf.frame_times.push_back(frame.time);
   s.commit("/frames", kFramesCount, s.frames);
   if (s.options.xdmf &&
-      (s.frames == 1 || std::chrono::steady_clock::now() - s.last_xdmf_write >= s.options.xdmf_rewrite_interval)) {
+      (s.frames == 1 || std::chrono::steady_clock::now() - s.last_xdmf_write >= s.xdmf_wait)) {
     s.write_xdmf();
   }
 }

@@ -34,7 +34,8 @@ namespace cosim::output {
 struct RunFileOptions {
   OverwritePolicy overwrite = OverwritePolicy::kRefuse;
   bool xdmf = true;                     // write <run>.xmf next to the file and /frames/world_vertices
-  std::chrono::duration<double> xdmf_rewrite_interval{1.0};  // wall time between sidecar rewrites (and on close)
+  // Least wall time between sidecar rewrites (stretched to 20x the last rewrite's cost); always on close.
+  std::chrono::duration<double> xdmf_rewrite_interval{1.0};
   AppendOptions append{};               // chunking / deflate of every appendable dataset
 };
 
