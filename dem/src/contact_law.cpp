@@ -11,25 +11,23 @@ ContactGeometry particle_contact_geometry(const geometry::Overlap& overlap, cons
   ContactGeometry g;
   g.area = overlap.area;
   g.point = overlap.centroid;
-  const auto& x = overlap.crossings;
-  Vec2 chord = Vec2::Zero();
-  if (x.size() == 2) {
-    chord = x[1] - x[0];
-  } else if (x.size() > 2) {
-    double best = -1.0;
-    for (std::size_t a = 0; a < x.size(); ++a)
-      for (std::size_t b = a + 1; b < x.size(); ++b)
-        if (const double d = (x[b] - x[a]).squaredNorm(); d > best) {
-          best = d;
-          chord = x[b] - x[a];
-        }
+  // Σ of the outward edge normals (scaled by edge length) of the overlap along the first outline. The part of
+  // the first outline inside the second runs from one crossing to the other, so with two crossings p, q this
+  // sum is exactly perp(q − p) oriented away from the first body: the chord normal times the chord length.
+  // It is also the gradient of A with respect to a translation of the first body, hence continuous where the
+  // crossing points are not (nearly collinear faces, deep contacts with more than two crossings).
+  const std::size_t n = overlap.polygon.size();
+  Vec2 sum = Vec2::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (overlap.edge_on_second[k]) continue;
+    const Vec2 d = overlap.polygon[k + 1 < n ? k + 1 : 0] - overlap.polygon[k];
+    sum += Vec2(d.y(), -d.x());
   }
-  const double chord_length = chord.norm();
-  // A chord shorter than 1e-9 of the centroid distance carries no direction information.
-  if (chord_length > 1e-9 * first_to_second.norm()) {
-    g.chord_length = chord_length;
-    g.normal = geometry::perp(chord) / chord_length;
-    if (g.normal.dot(first_to_second) < 0.0) g.normal = -g.normal;
+  const double length = sum.norm();
+  // No edge of the first outline inside the second, or all of them (one polygon inside the other): no chord.
+  if (length > 1e-9 * std::sqrt(overlap.area)) {
+    g.chord_length = length;
+    g.normal = sum / length;
   } else {
     g.normal = first_to_second.normalized();
   }

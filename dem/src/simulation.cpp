@@ -161,7 +161,10 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     const double previous_area = before ? before->area : (inverse_dt == 0.0 ? g.area : 0.0);
     ContactLawInput in;
     in.area = g.area;
-    in.area_rate = (g.area - previous_area) * inverse_dt;  // backward difference of the stored overlap
+    in.area_rate = mat.area_rate == AreaRate::analytic
+                       ? geometry::overlap_area_rate(overlap, {xi, velocity_[i], angular_velocity_[i]},
+                                                     {position_[j], velocity_[j], angular_velocity_[j]})
+                       : (g.area - previous_area) * inverse_dt;  // backward difference of the stored overlap
     in.length = characteristic_length(l1, l2, mat.characteristic_length);
     in.reduced_mass = pi.mass * pj.mass / (pi.mass + pj.mass);
     in.tangential_mass = effective_tangential_mass(pi.mass, pj.mass, pi.inertia, pj.inertia, l1, l2);
@@ -208,9 +211,13 @@ void Simulation::add_wall_contacts(std::int32_t i, const WallVelocities& walls, 
     const double previous_area = before ? before->area : (initial ? overlap.area : 0.0);
     ContactLawInput in;
     in.area = overlap.area;
-    // dA/dt: the backward difference of the overlap, plus the rate at which the wall's dummy surface velocity
-    // would sweep into the particle along the crossing chord (this is how tapping enters eq. (2)).
-    in.area_rate = (initial ? 0.0 : (overlap.area - previous_area) / dt_) + v_surface.dot(normal) * chord;
+    // dA/dt with the wall's edge of the overlap moving at the wall's dummy surface velocity: this is how tapping
+    // enters eq. (2). The backward difference sees no wall motion, so it gets the dummy sweep rate along the
+    // crossing chord added.
+    in.area_rate = mat.area_rate == AreaRate::analytic
+                       ? geometry::overlap_area_rate(overlap, {x, velocity_[i], angular_velocity_[i]},
+                                                     {plane.point, v_surface, 0.0})
+                       : (initial ? 0.0 : (overlap.area - previous_area) / dt_) + v_surface.dot(normal) * chord;
     in.length = wall_characteristic_length(l1, mat.characteristic_length);
     in.reduced_mass = p.mass;
     in.tangential_mass = effective_tangential_mass(kInfinity, p.mass, kInfinity, p.inertia, 0.0, l1);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace cosim::dem {
 namespace {
@@ -19,9 +20,11 @@ double restitution_closed_form(double zeta, double omega0) {
   return std::exp(-beta * tc) * (beta / omega * std::sin(omega * tc) - std::cos(omega * tc));
 }
 
-double measured_restitution(double damping, double dt) {
+double measured_restitution(double damping, double dt, AreaRate rate = AreaRate::analytic) {
   const double a = 0.01, v0 = 0.01;
-  Parameters params = testing::free_space(testing::frictionless(damping), dt);
+  Material material = testing::frictionless(damping);
+  material.area_rate = rate;
+  Parameters params = testing::free_space(material, dt);
   params.box = {1.0, 1.0, false};
   Particle p = make_particle(testing::square(a), params.material.density, {0.5, a / 2 + 1e-7}, 0.0, {0.0, -v0});
   Simulation sim({p}, params);
@@ -44,6 +47,9 @@ TEST(Restitution, SquareOnFloorMatchesTheClampedSpringDashpot) {
     const double expected = restitution_closed_form(zeta, omega0);
     const double e = measured_restitution(gamma, dt);
     EXPECT_NEAR(e, expected, 0.01 * expected) << "gamma = " << gamma << ", zeta = " << zeta;
+    const double e_backward = measured_restitution(gamma, dt, AreaRate::backward_difference);
+    EXPECT_NEAR(e_backward, expected, 0.01 * expected) << "backward difference, gamma = " << gamma;
+    std::printf("gamma %.2f zeta %.4f closed form %.5f analytic %.5f backward %.5f\n", gamma, zeta, expected, e, e_backward);
   }
 }
 

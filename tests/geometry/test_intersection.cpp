@@ -159,3 +159,39 @@ TEST(ConvexIntersection, TooManyVerticesForTheInlineKernel) {
 
 }  // namespace
 }  // namespace cosim::geometry
+
+namespace cosim::geometry {
+namespace {
+
+TEST(OverlapAreaRate, SquareSinkingIntoTheFloorAndARisingFloor) {
+  const Polygon sq{{0, -0.1}, {1, -0.1}, {1, 0.9}, {0, 0.9}};
+  const Overlap o = half_plane_overlap(sq, {0, 0}, {0, 1});
+  RigidMotion square{{0.5, 0.4}, {0.3, -2.0}, 0.0};
+  EXPECT_NEAR(overlap_area_rate(o, square, RigidMotion{}), 2.0, 1e-14);   // side 1 × sinking speed 2
+  RigidMotion floor{{0, 0}, {0.0, 0.5}, 0.0};                             // dummy floor velocity +0.5
+  EXPECT_NEAR(overlap_area_rate(o, square, floor), 2.5, 1e-14);
+}
+
+TEST(OverlapAreaRate, MatchesFiniteDifferenceForTranslationAndRotation) {
+  const Polygon a{{0, 0}, {3, 0.5}, {2.5, 2}, {0.2, 1.8}};
+  const Polygon b{{1, -1}, {4, 1}, {1.5, 3}};
+  const Vec2 cb = centroid(b);
+  const RigidMotion first{centroid(a), {0.2, -0.1}, 0.3};
+  const RigidMotion second{cb, {-0.5, 0.4}, -0.7};
+  const auto moved = [](const Polygon& p, const RigidMotion& m, double h) {
+    Polygon out;
+    const double c = std::cos(m.angular_velocity * h), s = std::sin(m.angular_velocity * h);
+    for (const Vec2& v : p) {
+      const Vec2 r = v - m.centre;
+      out.push_back(m.centre + h * m.velocity + Vec2(c * r.x() - s * r.y(), s * r.x() + c * r.y()));
+    }
+    return out;
+  };
+  const double h = 1e-6;
+  const double fd = (overlap_of(moved(a, first, h), moved(b, second, h)).area -
+                     overlap_of(moved(a, first, -h), moved(b, second, -h)).area) / (2 * h);
+  EXPECT_NEAR(overlap_area_rate(overlap_of(a, b), first, second), fd, 1e-8);
+}
+
+}  // namespace
+}  // namespace cosim::geometry

@@ -1,6 +1,8 @@
 #include "cosim/geometry/intersection.hpp"
 
 #include <cassert>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace cosim::geometry {
@@ -22,18 +24,27 @@ void load(std::span<const Vec2> polygon, Buffer& out) {
 }
 
 // Keeps the part of `in` where side(x) = cross(direction, x − origin) ≥ 0 (left of the directed line).
-// Points exactly on the line count as inside, so touching outlines give a zero-area polygon, removed later.
+// Points on the line count as inside, so touching outlines give a zero-area polygon, removed later. "On the line"
+// means within the round-off of side(x) itself (a few ulps of the coordinates): vertices of collinear edges are
+// then classified alike on both ends, and an edge lying on both outlines keeps the clipped polygon's tag.
 template <class Buffer>
 void clip_left_of(const Buffer& in, const Vec2& origin, const Vec2& direction, Buffer& out) {
   out.clear();
   const std::size_t n = in.size();
   if (n == 0) return;
-  double d_cur = cross(direction, in[0].point - origin);
+  const double direction_size = std::abs(direction.x()) + std::abs(direction.y());
+  const double on_line = 16.0 * std::numeric_limits<double>::epsilon() * direction_size *
+                         (std::abs(origin.x()) + std::abs(origin.y()) + direction_size);
+  const auto side = [&](const Vec2& x) {
+    const double d = cross(direction, x - origin);
+    return std::abs(d) <= on_line ? 0.0 : d;
+  };
+  double d_cur = side(in[0].point);
   const double d_first = d_cur;
   for (std::size_t i = 0; i < n; ++i) {
     const TaggedVertex& cur = in[i];
     const TaggedVertex& next = in[i + 1 < n ? i + 1 : 0];
-    const double d_next = i + 1 < n ? cross(direction, next.point - origin) : d_first;
+    const double d_next = i + 1 < n ? side(next.point) : d_first;
     if (d_cur >= 0.0) {
       if (d_next >= 0.0) {
         out.push_back(cur);
@@ -72,6 +83,7 @@ Overlap finish(const Buffer& clipped) {
   result.centroid = o + sum / (3.0 * twice_area);
   for (std::size_t i = 0; i < n; ++i) {
     result.polygon.push_back(clipped[i].point);
+    result.edge_on_second.push_back(clipped[i].edge_on_second);
     const bool incoming = clipped[i == 0 ? n - 1 : i - 1].edge_on_second;
     if (incoming != clipped[i].edge_on_second) result.crossings.push_back(clipped[i].point);
   }
@@ -110,6 +122,20 @@ Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_l
   // The inner side (x − p)·n ≤ 0 is the left of the direction perp(n): cross(perp(n), x − p) = −n·(x − p).
   clip_left_of(work, point_on_line, perp(outward_normal), spare);
   return finish(spare);
+}
+
+double overlap_area_rate(const Overlap& overlap, const RigidMotion& first, const RigidMotion& second) {
+  const std::size_t n = overlap.polygon.size();
+  double rate = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& p = overlap.polygon[k];
+    const Vec2& q = overlap.polygon[k + 1 < n ? k + 1 : 0];
+    const Vec2 d = q - p;
+    const Vec2 outward(d.y(), -d.x());  // |outward| = edge length; outward for a CCW polygon
+    const Vec2 mid = 0.5 * (p + q);
+    rate += outward.dot(overlap.edge_on_second[k] ? second.at(mid) : first.at(mid));
+  }
+  return rate;
 }
 
 Polygon clip_half_plane(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {

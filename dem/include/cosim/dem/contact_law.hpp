@@ -23,11 +23,12 @@ struct ContactGeometry {
   double chord_length = 0.0;    ///< distance between the two outline crossings, m (0 when there are none)
 };
 
-/// The contact geometry of a particle–particle overlap. The normal is perpendicular to the line through the two
-/// points where the outlines cross; when there are more than two crossings (deep or degenerate contacts) the two
-/// farthest apart are used; when there are fewer than two (one outline inside the other) or they coincide, the
-/// normal falls back to the direction from the first centroid to the second. `first_to_second` (the centroid
-/// difference) orients the normal. Precondition: !overlap.empty().
+/// The contact geometry of a particle–particle overlap (paper Fig. 2). The normal is perpendicular to the line
+/// through the two points where the outlines cross, computed as the sum of the overlap's outward edge normals
+/// along the first outline: with exactly two crossings p, q this is perp(q − p) (the chord normal, |sum| = chord
+/// length), and unlike the crossing points it stays continuous in degenerate contacts (nearly collinear faces,
+/// more than two crossings). When one polygon lies inside the other the sum vanishes and the normal falls back to
+/// the direction from the first centroid to the second (`first_to_second`). Precondition: !overlap.empty().
 ContactGeometry particle_contact_geometry(const geometry::Overlap& overlap, const Vec2& first_to_second);
 
 /// l of eqs. (1)–(2) from l1, l2 (m).

@@ -22,6 +22,12 @@ enum class CharacteristicLength {
   printed,    ///< l = l1·l2/(l1 + l2): eq. (1) as printed in the paper
 };
 
+/// How dA/dt of eq. (2) is obtained.
+enum class AreaRate {
+  analytic,             ///< exact rate from the bodies' velocities: Σ over overlap edges of ∫ v·n dl (default)
+  backward_difference,  ///< (A(t) − A(t − dt))/dt of the overlap stored per contact (reference implementation)
+};
+
 struct Material {
   double density = 5000.0;           ///< kg/m³ (per 1 m depth: mass per m of depth = density · area)
   double young = 1.0e6;              ///< 2D Young's modulus Y, N/m (eq. (1))
@@ -30,6 +36,7 @@ struct Material {
   double wall_friction = 0.3;        ///< Coulomb μ between particles and walls, 1
   double tangential_ratio = 2.0 / 7.0;  ///< Y_t / Y (eq. (3)), 1
   CharacteristicLength characteristic_length = CharacteristicLength::series;
+  AreaRate area_rate = AreaRate::analytic;
 };
 
 /// Box x ∈ [0, width], y ∈ [0, height]: floor y = 0, left x = 0, right x = width (infinite half-planes),

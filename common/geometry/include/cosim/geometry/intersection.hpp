@@ -35,8 +35,23 @@ struct Overlap {
   /// joining an edge of one to an edge of the other), in the overlap's CCW order. Two for a generic contact;
   /// zero when one polygon contains the other; more in degenerate or very deep contacts.
   boost::container::static_vector<Vec2, 2 * kMaxVertices> crossings;
+  /// edge_on_second[k]: the edge polygon[k] → polygon[k+1] lies on the second outline (else on the first).
+  boost::container::static_vector<bool, 2 * kMaxVertices> edge_on_second;
   bool empty() const { return polygon.empty(); }
 };
+
+/// A rigid-body velocity field v(x) = velocity + angular_velocity × (x − centre).
+struct RigidMotion {
+  Vec2 centre = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();
+  double angular_velocity = 0.0;  ///< rad/s, CCW
+  Vec2 at(const Vec2& x) const { return velocity + angular_velocity * perp(x - centre); }
+};
+
+/// The exact rate of change dA/dt of an overlap's area when the first polygon moves rigidly with `first` and the
+/// second with `second`: the sum over the overlap's edges of ∫ v·n dl (n the outward normal), each edge moving
+/// with the body whose outline it lies on (the velocity is linear along an edge, so the midpoint rule is exact).
+double overlap_area_rate(const Overlap& overlap, const RigidMotion& first, const RigidMotion& second);
 
 /// Overlap of two convex CCW polygons, each with at most kMaxVertices vertices. No heap allocation.
 Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b);
