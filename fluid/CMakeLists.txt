@@ -35,6 +35,10 @@ target_link_libraries(cosim_fluid
 add_executable(fluid app/main.cpp app/bench_command.cpp)
 target_link_libraries(fluid PRIVATE cosim::fluid CLI11::CLI11 nlohmann_json::nlohmann_json cosim::version cosim::options)
 # Sub-command registrations by their owners (one line each): target_sources(fluid PRIVATE app/<file>.cpp)
+target_sources(fluid PRIVATE app/serve.cpp)  # `fluid serve` (coupler engineer)
+target_link_libraries(fluid PRIVATE cosim::wire cosim::scenario)
 
 # The moving-domain solver (owned by the mesh engineer): PoreFlow, its field transfer, and `fluid run`.
 target_sources(cosim_fluid PRIVATE src/pore_flow.cpp src/pore_flow_transfer.cpp)
+target_sources(fluid PRIVATE app/run_command.cpp)  # `fluid run` (mesh engineer)
+target_link_libraries(fluid PRIVATE cosim::scenario cosim::output)

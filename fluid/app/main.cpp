@@ -10,6 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_command.hpp"
+#include "run_command.hpp"
+#include "serve.hpp"
 #include "cosim/version.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +19,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(cosim::kVersion) + " (" + cosim::kGitRevision + ")");
   app.require_subcommand(1);
   cosim::fluid::app::register_bench_command(app);
+  cosim::fluid::app::register_run_command(app);
+  cosim::fluid::app::register_serve_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

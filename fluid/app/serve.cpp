@@ -1,0 +1,170 @@
+// The fluid's side of the coupling: cosim.proto requests -> PoreFlow (pore_flow.hpp).
+//   Hello        -> read the scenario's fluid section (PoreFlowConfig)
+//   Setup        -> mesh the pore space around the cores at their initial poses
+//   StepRequest  -> PoreFlow::advance to the poses and velocities of the request; reply the per-core loads,
+//                   pressure part eq. (6) and viscous part eqs. (7)-(8), torques about the core centroid (which
+//                   is the particle's centre of mass: the core is the outline scaled about it)
+//   FrameRequest -> mesh vertices, triangles, velocity and pressure at the vertices
+#include "serve.hpp"
+
+#include "cosim/fluid/pore_flow.hpp"
+#include "cosim/scenario/loader.hpp"
+#include "cosim/version.hpp"
+#include "cosim/wire/solver_server.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+namespace cosim::fluid::app {
+namespace {
+
+PoreFlowConfig config_from(const scenario::Scenario& s) {
+  const auto& f = *s.fluid;
+  PoreFlowConfig c;
+  c.width = s.box.width;
+  c.height = s.box.height;
+  c.lid = f.top == scenario::FluidTop::wall;
+  c.density = f.density;
+  c.viscosity = f.viscosity;
+  c.gravity = s.gravity;
+  c.mesh_size = f.mesh_size;
+  c.min_angle_deg = f.min_angle;
+  c.remesh.min_shape_quality = f.remesh_quality;
+  c.solver.linearization =
+      f.scheme == scenario::FluidScheme::newton ? Linearization::Newton : Linearization::SemiImplicit;
+  c.solver.max_newton_iterations = f.newton.max_iterations;
+  c.solver.relative_tolerance = f.newton.tolerance;
+  return c;
+}
+
+WallVelocities walls_from(const std::vector<wire::WallVelocity>& walls) {
+  WallVelocities w;
+  for (const auto& v : walls) {
+    switch (v.wall) {
+      case wire::Wall::bottom: w.floor = v.velocity; break;
+      case wire::Wall::left: w.left = v.velocity; break;
+      case wire::Wall::right: w.right = v.velocity; break;
+      case wire::Wall::top: w.lid = v.velocity; break;
+    }
+  }
+  return w;
+}
+
+class PoreFlowServer final : public wire::SolverBackend {
+ public:
+  Started start(const wire::Hello& hello) override {
+    const auto s = scenario::parse_scenario(hello.scenario_yaml, hello.scenario_name);
+    if (!s.fluid) throw std::runtime_error(hello.scenario_name + ": no fluid section: nothing for the fluid to do");
+    config_ = config_from(s);
+    wire::Handshake h;
+    h.solver_name = "cosim-fluid";
+    h.solver_version = std::string(cosim::kVersion) + " (" + cosim::kGitRevision + ")";
+    h.kind = wire::SolverKind::fluid;
+    h.capabilities.provides_forces = true;
+    h.capabilities.supports_subcycling = true;
+    h.capabilities.provides_fluid_fields = true;
+    return {h, std::nullopt};
+  }
+
+  wire::Ready accept_setup(const wire::Setup& setup) override {
+    if (!setup.outlines_are_cores) throw std::runtime_error("Setup: expected particle cores, got full outlines");
+    config_.cores.clear();
+    for (const auto& p : setup.particles) config_.cores.push_back(p.outline);
+    flow_ = std::make_unique<PoreFlow>(config_, poses_of(setup.initial));
+    remeshes_ = flow_->remesh_count();
+    return {static_cast<std::uint64_t>(flow_->space().vertex_count()),
+            static_cast<std::uint64_t>(flow_->space().triangle_count())};
+  }
+
+  wire::StepReply step(const wire::StepRequest& request) override {
+    if (!flow_) throw std::runtime_error("StepRequest before Setup");
+    const auto n = static_cast<std::size_t>(flow_->core_count());
+    if (request.states.size() != n)
+      throw std::runtime_error("StepRequest has " + std::to_string(request.states.size()) + " particle states for " +
+                               std::to_string(n) + " cores");
+    std::vector<Eigen::Vector2d> velocities(n);
+    std::vector<double> angular(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      velocities[i] = request.states[i].velocity;
+      angular[i] = request.states[i].angular_velocity;
+    }
+    const auto poses = poses_of(request.states);
+    const auto result = flow_->advance(request.dt, poses, velocities, angular, walls_from(request.walls));
+    if (!result.converged)
+      throw std::runtime_error("the Navier-Stokes step did not converge in " +
+                               std::to_string(result.newton_iterations) + " Newton iterations (dt = " +
+                               std::to_string(request.dt) + " s)");
+    wire::StepReply reply;
+    reply.step = request.step;
+    reply.time = request.time + request.dt;
+    reply.loads.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& f = result.forces[i];
+      reply.loads[i].pressure = {f.pressure, f.torque_pressure};  // eq. (6)
+      reply.loads[i].viscous = {f.viscous, f.torque_viscous};     // eqs. (7)-(8)
+    }
+    reply.seconds.mesh = result.seconds.mesh_motion + result.seconds.remesh;
+    reply.seconds.compute = std::max(0.0, result.seconds.total - reply.seconds.mesh);
+    reply.remeshes = static_cast<std::uint32_t>(result.remesh_count - remeshes_);
+    remeshes_ = result.remesh_count;
+    return reply;
+  }
+
+  wire::FluidFrame frame(const wire::FrameRequest& request) override {
+    if (!flow_) throw std::runtime_error("FrameRequest before Setup");
+    const auto& space = flow_->space();
+    const auto state = flow_->state();
+    const int vertices = space.vertex_count();
+    wire::FluidFrame f;
+    f.step = request.step;
+    f.time = flow_->time();
+    // P2 nodes start with the mesh vertices, at their current (moved) positions.
+    f.nodes.assign(space.p2_nodes().begin(), space.p2_nodes().begin() + vertices);
+    f.velocity.assign(state.velocity.begin(), state.velocity.begin() + vertices);
+    f.pressure.assign(state.pressure.begin(), state.pressure.begin() + vertices);
+    for (const auto& t : space.mesh().triangles)
+      f.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                             static_cast<std::uint32_t>(t[2])});
+    return f;
+  }
+
+ private:
+  static std::vector<RigidPose> poses_of(const std::vector<wire::ParticleState>& states) {
+    std::vector<RigidPose> poses;
+    for (const auto& s : states) poses.push_back({s.position, s.angle});
+    return poses;
+  }
+
+  PoreFlowConfig config_;
+  std::unique_ptr<PoreFlow> flow_;
+  int remeshes_ = 0;
+};
+
+}  // namespace
+
+void register_serve_command(CLI::App& app) {
+  auto* serve = app.add_subcommand("serve", "serve the coupler on ENDPOINT (ipc://path or tcp://host:port)");
+  struct Options {
+    std::string endpoint;
+    long parent_pid = 0;
+    double idle_timeout = 600.0;
+  };
+  auto options = std::make_shared<Options>();
+  serve->add_option("endpoint", options->endpoint, "ZeroMQ endpoint to bind")->required();
+  serve->add_option("--parent-pid", options->parent_pid, "exit when this process (the coupler) is gone");
+  serve->add_option("--idle-timeout", options->idle_timeout, "seconds to wait for the coupler's next message")
+      ->check(CLI::PositiveNumber);
+  serve->callback([options] {
+    PoreFlowServer server;
+    wire::ServeOptions serve_options;
+    serve_options.parent_pid = options->parent_pid;
+    serve_options.idle_timeout = std::chrono::milliseconds(static_cast<long>(options->idle_timeout * 1000));
+    const int code = wire::serve(options->endpoint, server, serve_options);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace cosim::fluid::app
