@@ -1,6 +1,7 @@
 # cosim::output — HDF5 run files (the contract of docs/output.md), XDMF sidecars, logging, progress, summaries.
 add_library(cosim_output
   src/h5_file.cpp
+  src/appendable_dataset.cpp
   src/run_file.cpp
   src/run_file_reader.cpp
   src/xdmf.cpp

@@ -1,4 +1,4 @@
-// The HDF5 C API behind H5File and AppendableDataset. Every failing HDF5 call becomes an OutputError that names
+// The HDF5 C API behind H5File. Every failing HDF5 call becomes an OutputError that names
 // the file, the object and HDF5's own innermost reason; HDF5's automatic error printing is suppressed while our
 // calls run (and restored afterwards), so users see one clear message instead of a stack dump.
 #include "cosim/output/h5_file.hpp"
@@ -10,104 +10,11 @@
 #include <optional>
 #include <system_error>
 
+#include "hdf5_support.hpp"
+
 namespace cosim::output {
-namespace {
 
-// Silences HDF5's automatic error printing on this thread for the guard's lifetime.
-class QuietHdf5Errors {
- public:
-  QuietHdf5Errors() {
-    H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
-  QuietHdf5Errors(const QuietHdf5Errors&) = delete;
-  QuietHdf5Errors& operator=(const QuietHdf5Errors&) = delete;
-
- private:
-  H5E_auto2_t function_ = nullptr;
-  void* data_ = nullptr;
-};
-
-// The innermost descriptions on HDF5's error stack, e.g. "truncated file: eof = 1024, ...".
-std::string hdf5_reason() {
-  std::vector<std::string> descriptions;
-  H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_UPWARD,
-      [](unsigned, const H5E_error2_t* error, void* out) -> herr_t {
-        if (error->desc != nullptr && error->desc[0] != '\0') {
-          static_cast<std::vector<std::string>*>(out)->emplace_back(error->desc);
-        }
-        return 0;
-      },
-      &descriptions);
-  H5Eclear2(H5E_DEFAULT);
-  if (descriptions.empty()) return "unknown HDF5 error";
-  return descriptions.front();
-}
-
-hid_t memory_type(ElementType type) { return type == ElementType::kFloat64 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64; }
-hid_t file_type(ElementType type) { return type == ElementType::kFloat64 ? H5T_IEEE_F64LE : H5T_STD_I64LE; }
-const char* type_name(ElementType type) { return type == ElementType::kFloat64 ? "float64" : "int64"; }
-
-// The UTF-8 variable-length string type (what h5py writes for Python str); caller owns the handle.
-detail::Handle utf8_string_type() {
-  detail::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  return type;
-}
-
-std::vector<hsize_t> to_hsize(const Shape& shape) { return {shape.begin(), shape.end()}; }
-
-detail::Handle make_space(const Shape& shape) {
-  if (shape.empty()) return detail::Handle(H5Screate(H5S_SCALAR), H5Sclose);
-  const auto dims = to_hsize(shape);
-  return detail::Handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-}
-
-// Splits "/a/b/c" into {"/a", "/a/b", "/a/b/c"}.
-std::vector<std::string> path_prefixes(std::string_view path) {
-  std::vector<std::string> prefixes;
-  std::size_t start = 0;
-  while (start < path.size()) {
-    const std::size_t slash = path.find('/', start + 1);
-    const std::size_t end = slash == std::string_view::npos ? path.size() : slash;
-    if (end > start + 1) prefixes.emplace_back(path.substr(0, end));
-    start = end;
-  }
-  return prefixes;
-}
-
-Shape shape_of_space(hid_t space) {
-  const int rank = H5Sget_simple_extent_ndims(space);
-  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
-  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  return {dims.begin(), dims.end()};
-}
-
-// Reads a scalar string (variable or fixed length) from an attribute or dataset.
-template <typename ReadFn>
-std::string read_string(hid_t stored_type, ReadFn read) {
-  if (H5Tget_class(stored_type) != H5T_STRING) return {};
-  if (H5Tis_variable_str(stored_type) > 0) {
-    detail::Handle type = utf8_string_type();
-    char* text = nullptr;
-    if (read(type.get(), &text) < 0) return {};
-    std::string result = text != nullptr ? text : "";
-    H5free_memory(text);
-    return result;
-  }
-  const std::size_t size = H5Tget_size(stored_type);
-  detail::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), size + 1);
-  std::string buffer(size + 1, '\0');
-  if (read(type.get(), buffer.data()) < 0) return {};
-  buffer.resize(std::char_traits<char>::length(buffer.c_str()));
-  return buffer;
-}
-
-}  // namespace
+using namespace hdf5;
 
 std::size_t element_count(const Shape& shape) {
   std::size_t count = 1;
@@ -135,56 +42,6 @@ void Handle::reset() {
   id_ = -1;
 }
 }  // namespace detail
-
-// ---------------------------------------------------------------------------------------------- AppendableDataset
-AppendableDataset::AppendableDataset(detail::Handle dataset, std::string file_name, std::string path,
-                                     ElementType type, Shape row_shape, std::size_t rows_per_chunk)
-    : dataset_(std::move(dataset)),
-      file_name_(std::move(file_name)),
-      path_(std::move(path)),
-      type_(type),
-      row_shape_(std::move(row_shape)),
-      row_size_(element_count(row_shape_)),
-      rows_per_chunk_(rows_per_chunk) {}
-
-void AppendableDataset::append(std::span<const double> values) {
-  append_raw(values.data(), values.size(), ElementType::kFloat64);
-}
-void AppendableDataset::append(std::span<const std::int64_t> values) {
-  append_raw(values.data(), values.size(), ElementType::kInt64);
-}
-
-void AppendableDataset::append_raw(const void* values, std::size_t count, ElementType type) {
-  const auto fail = [&](const std::string& what) {
-    return OutputError(file_name_ + ": " + path_ + ": " + what);
-  };
-  if (type != type_) {
-    throw fail(std::string("appending ") + type_name(type) + " values to a " + type_name(type_) + " dataset");
-  }
-  if (count == 0 || count % row_size_ != 0) {
-    throw fail("appending " + std::to_string(count) + " values, not a non-zero multiple of the row size " +
-               std::to_string(row_size_));
-  }
-  QuietHdf5Errors quiet;
-  const std::size_t new_rows = count / row_size_;
-  std::vector<hsize_t> dims{static_cast<hsize_t>(rows_ + new_rows)};
-  dims.insert(dims.end(), row_shape_.begin(), row_shape_.end());
-  if (H5Dset_extent(dataset_.get(), dims.data()) < 0) throw fail("cannot extend: " + hdf5_reason());
-
-  detail::Handle file_space(H5Dget_space(dataset_.get()), H5Sclose);
-  std::vector<hsize_t> start(dims.size(), 0);
-  std::vector<hsize_t> extent = dims;
-  start[0] = rows_;
-  extent[0] = new_rows;
-  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
-  // The memory space has the shape of the file selection: HDF5 then maps whole chunks at once instead of
-  // iterating element by element (a 1-D memory space costs ~20x more in H5S_select_iterate).
-  detail::Handle memory_space(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr), H5Sclose);
-  if (H5Dwrite(dataset_.get(), memory_type(type_), memory_space.get(), file_space.get(), H5P_DEFAULT, values) < 0) {
-    throw fail("cannot write: " + hdf5_reason());
-  }
-  rows_ += new_rows;
-}
 
 // ---------------------------------------------------------------------------------------------- H5File
 H5File::H5File(detail::Handle file, std::filesystem::path path, bool writable)
@@ -419,12 +276,6 @@ std::int64_t H5File::int64_attribute(std::string_view object_path, std::string_v
 
 // --- fixed datasets ---------------------------------------------------------------------------------------------
 namespace {
-// Link-creation properties that create missing parent groups.
-detail::Handle intermediate_groups() {
-  detail::Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
-  H5Pset_create_intermediate_group(lcpl.get(), 1);
-  return lcpl;
-}
 
 void write_fixed(hid_t file, const std::string& file_name, std::string_view path, const void* data,
                  std::size_t size, const Shape& shape, ElementType type) {
@@ -575,42 +426,6 @@ std::string H5File::read_string_dataset(std::string_view path) const {
   return read_string(type.get(), [&](hid_t memory, void* out) {
     return H5Dread(dataset.get(), memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, out);
   });
-}
-
-// --- appendable datasets ----------------------------------------------------------------------------------------
-AppendableDataset H5File::create_appendable(std::string_view path, ElementType type, const Shape& row_shape,
-                                            const AppendOptions& options) {
-  const std::string name(path);
-  if (!writable_) throw OutputError(where("opened read-only: cannot create " + name));
-  if (std::find(row_shape.begin(), row_shape.end(), 0U) != row_shape.end()) {
-    throw OutputError(where(name + ": a row shape with a zero extent"));
-  }
-  const std::size_t row_bytes = element_count(row_shape) * sizeof(double);
-  const std::size_t rows_per_chunk = std::max<std::size_t>(1, options.chunk_bytes / row_bytes);
-  if (rows_per_chunk * row_bytes >= (std::size_t{1} << 32)) {
-    throw OutputError(where(name + ": a row of " + std::to_string(row_bytes) + " bytes exceeds HDF5's chunk limit"));
-  }
-  QuietHdf5Errors quiet;
-  std::vector<hsize_t> dims{0};
-  std::vector<hsize_t> max_dims{H5S_UNLIMITED};
-  std::vector<hsize_t> chunk{rows_per_chunk};
-  for (std::size_t extent : row_shape) {
-    dims.push_back(extent);
-    max_dims.push_back(extent);
-    chunk.push_back(extent);
-  }
-  detail::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), H5Sclose);
-  detail::Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
-  if (options.deflate_level > 0) {
-    H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), static_cast<unsigned>(std::min(options.deflate_level, 9)));
-  }
-  detail::Handle lcpl = intermediate_groups();
-  detail::Handle dataset(
-      H5Dcreate2(id(), name.c_str(), file_type(type), space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT), H5Dclose);
-  if (!dataset.valid()) throw OutputError(where("cannot create dataset " + name + ": " + hdf5_reason()));
-  return AppendableDataset(std::move(dataset), path_.string(), name, type, row_shape, rows_per_chunk);
 }
 
 }  // namespace cosim::output
