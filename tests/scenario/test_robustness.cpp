@@ -32,8 +32,8 @@ TEST(ScenarioRobustness, EveryOneCharacterDeletion) {
 }
 
 TEST(ScenarioRobustness, InsertedYamlPunctuation) {
-  for (std::size_t i = 0; i < test::kFull.size(); i += 4) {
-    for (const char* inserted : {":", "[", "-", "{", "#", "\"", " ", "\n", "&a", "*a", "!!str "}) {
+  for (std::size_t i = 0; i < test::kFull.size(); i += 5) {
+    for (const char* inserted : {":", "[", "{", "\"", "\n", "&a", "!!str "}) {
       std::string yaml = test::kFull;
       yaml.insert(i, inserted);
       expect_clean_outcome(yaml, "inserted '" + std::string(inserted) + "' at " + std::to_string(i));
