@@ -11,6 +11,7 @@
 
 #include "bench_command.hpp"
 #include "run_command.hpp"
+#include "run_command.hpp"
 #include "serve.hpp"
 #include "cosim/version.hpp"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(cosim::kVersion) + " (" + cosim::kGitRevision + ")");
   app.require_subcommand(1);
   cosim::fluid::app::register_bench_command(app);
+  cosim::fluid::app::register_run_command(app);
   cosim::fluid::app::register_run_command(app);
   cosim::fluid::app::register_serve_command(app);
   try {

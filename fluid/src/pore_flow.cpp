@@ -149,6 +149,16 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
                                 std::to_string(poses.size()) + ", " + std::to_string(velocities.size()) + ", " +
                                 std::to_string(angular_velocities.size()));
   if (!(dt > 0)) throw std::invalid_argument("PoreFlow::advance: dt must be > 0, got " + std::to_string(dt));
+  if (m.config.lid) {
+    // A closed box of incompressible fluid: the walls' net inflow ∮ u·n dl must vanish (the cores' rigid motion
+    // has none), or no velocity field satisfies ∇·u = 0.
+    const double w = m.config.width, h = m.config.height;
+    const double outflow = -walls.floor.y() * w + walls.lid.y() * w - walls.left.x() * h + walls.right.x() * h;
+    const double scale = (walls.floor.norm() + walls.lid.norm()) * w + (walls.left.norm() + walls.right.norm()) * h;
+    if (std::abs(outflow) > 1e-12 * scale)
+      throw std::invalid_argument("PoreFlow::advance: the wall velocities push a net flow of " + std::to_string(outflow) +
+                                  " m²/s into a closed box (lid): tap all walls together, or open the top");
+  }
   PoreFlowStep step;
   const auto start = Clock::now();
 
