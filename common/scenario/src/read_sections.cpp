@@ -74,16 +74,15 @@ Tapping read_tapping(const Value& value) {
     tapping.walls = read_choice<TappingWalls>(*walls, {{"bottom", TappingWalls::bottom}, {"all", TappingWalls::all}});
   }
   tapping.amplitude = read_non_negative(map.required("amplitude"));
-  if (const auto duration = map.find("duration")) tapping.duration = read_positive(*duration);
+  const auto duration = map.find("duration");
+  if (duration) tapping.duration = read_positive(*duration);
   if (const auto period = map.find("period")) {
     tapping.period = period->number();
     if (!(tapping.period > tapping.duration)) {
       period->fail("must be > duration (" + format_number(tapping.duration) + " s), got " + period->text());
     }
-  } else if (!(tapping.period > tapping.duration)) {
-    map.required("duration")
-        .fail("must be < period (default " + format_number(tapping.period) + " s), got " +
-              map.required("duration").text());
+  } else if (duration && !(tapping.duration < tapping.period)) {
+    duration->fail("must be < period (default " + format_number(tapping.period) + " s), got " + duration->text());
   }
   if (const auto shape = map.find("shape")) {
     tapping.shape =
