@@ -11,7 +11,6 @@
 
 #include "bench_command.hpp"
 #include "run_command.hpp"
-#include "run_command.hpp"
 #include "serve.hpp"
 #include "cosim/version.hpp"
 
@@ -20,7 +19,6 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(cosim::kVersion) + " (" + cosim::kGitRevision + ")");
   app.require_subcommand(1);
   cosim::fluid::app::register_bench_command(app);
-  cosim::fluid::app::register_run_command(app);
   cosim::fluid::app::register_run_command(app);
   cosim::fluid::app::register_serve_command(app);
   try {

@@ -31,6 +31,7 @@ void navier_stokes_element(const ElementCoordinates& nodes, bool curved, const E
       const double mass_like = rho * (a0 * u(comp) + h(comp) + convection(comp)) - f(comp);
       residual.segment<6>(6 * comp) +=
           dv * (mass_like * phi + mu * (g * grad_u.row(comp).transpose()) - p * g.col(comp));
+      if (k.true_stress_residual) residual.segment<6>(6 * comp) += dv * mu * (g * grad_u.col(comp));
     }
     residual.segment<3>(12) -= dv * div_u * psi;
 

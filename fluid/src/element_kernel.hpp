@@ -36,6 +36,10 @@ struct KernelCoefficients {
   Eigen::Vector2d gravity = Eigen::Vector2d::Zero();
   const std::function<Eigen::Vector2d(const Eigen::Vector2d&, double)>* body_force = nullptr;  ///< may be null
   double time = 0;              ///< t at which the body force is evaluated, s
+  /// Add μ ∫ (∇u)ᵀ:∇φ to the residual, turning μ∇u:∇φ into the true-stress form μ(∇u + ∇uᵀ):∇φ. Used only
+  /// for the residual-based surface forces (their torque needs the true stress; for ∇·u = 0 the two forms give
+  /// the same equations in the interior), never for the solve.
+  bool true_stress_residual = false;
 };
 
 /// Adds the element residual to `residual` and, if `jacobian` is not null, the element Jacobian to it.

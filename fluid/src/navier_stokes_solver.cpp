@@ -51,6 +51,7 @@ struct NavierStokesSolver::Impl {
   double dt_prev = 0;
   double t = 0;
   std::vector<double> last_residual;                  // full residual of the last solve (forces)
+  std::vector<double> last_residual_true_stress;      // the same in the true-stress form (torques)
 
   Impl(TaylorHoodSpace s, NavierStokesProblem p, SolverOptions o)
       : space(std::move(s)), problem(std::move(p)), options(o) {
@@ -116,8 +117,12 @@ struct NavierStokesSolver::Impl {
       ++report.newton_iterations;
     }
     shift_pressure_to_zero_mean();
-    // The residual at the final state (after the pressure shift, which leaves free rows unchanged) for forces.
+    // The residuals at the final state for the residual-based forces (the pressure shift leaves them unchanged
+    // on a closed hole: c ∮ n = 0): the solve's own form for the force, the true-stress form for the torque
+    // (surface_forces_internal.hpp explains why).
     assemble_system(space, pattern, input, last_residual, nullptr);
+    input.coefficients.true_stress_residual = true;
+    assemble_system(space, pattern, input, last_residual_true_stress, nullptr);
     report.seconds.total = seconds_since(start);
     return report;
   }
@@ -211,11 +216,13 @@ void NavierStokesSolver::set_state(const FlowState& state) {
   for (int k = 0; k < m.space.vertex_count(); ++k) m.x[static_cast<std::size_t>(m.space.p_dof(k))] = state.pressure[static_cast<std::size_t>(k)];
   m.history_length = 0;
   m.last_residual.clear();
+  m.last_residual_true_stress.clear();
 }
 
 void NavierStokesSolver::set_mesh_nodes(std::span<const Eigen::Vector2d> p2_positions) {
   impl_->space.set_p2_nodes(p2_positions);
   impl_->last_residual.clear();
+  impl_->last_residual_true_stress.clear();
 }
 
 void NavierStokesSolver::set_boundary_condition(int marker, const BoundaryCondition& bc) {
@@ -250,7 +257,7 @@ FlowState NavierStokesSolver::state() const {
 SurfaceForces NavierStokesSolver::surface_forces(int marker, const Eigen::Vector2d& about) const {
   const Impl& m = *impl_;
   SurfaceForces f = boundary_integral_forces(m.space, m.x, m.problem.viscosity, marker, about);
-  if (!m.last_residual.empty()) residual_forces(m.space, m.last_residual, marker, about, f);
+  if (!m.last_residual.empty()) residual_forces(m.space, m.last_residual, m.last_residual_true_stress, marker, about, f);
   return f;
 }
 

@@ -53,15 +53,16 @@ SurfaceForces boundary_integral_forces(const TaylorHoodSpace& space, std::span<c
   return f;
 }
 
-void residual_forces(const TaylorHoodSpace& space, std::span<const double> residual, int marker,
-                     const Eigen::Vector2d& about, SurfaceForces& f) {
+void residual_forces(const TaylorHoodSpace& space, std::span<const double> residual,
+                     std::span<const double> residual_true_stress, int marker, const Eigen::Vector2d& about,
+                     SurfaceForces& f) {
   f.residual.setZero();
   f.torque_residual = 0;
   for (int node : space.boundary_nodes(marker)) {
-    const Eigen::Vector2d r(residual[static_cast<std::size_t>(space.u_dof(node))],
-                            residual[static_cast<std::size_t>(space.v_dof(node))]);
-    f.residual -= r;
-    f.torque_residual -= cross(space.p2_nodes()[static_cast<std::size_t>(node)] - about, r);
+    const auto u = static_cast<std::size_t>(space.u_dof(node)), v = static_cast<std::size_t>(space.v_dof(node));
+    f.residual -= Eigen::Vector2d(residual[u], residual[v]);
+    f.torque_residual -= cross(space.p2_nodes()[static_cast<std::size_t>(node)] - about,
+                               Eigen::Vector2d(residual_true_stress[u], residual_true_stress[v]));
   }
 }
 

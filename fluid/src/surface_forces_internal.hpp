@@ -15,9 +15,15 @@ namespace cosim::fluid {
 SurfaceForces boundary_integral_forces(const TaylorHoodSpace& space, std::span<const double> solution,
                                        double viscosity, int marker, const Eigen::Vector2d& about);
 
-/// F = −Σ_{i ∈ Γ} R_i over the P2 nodes of `marker` (momentum rows of the unconstrained residual), and the
-/// torque −Σ (x_i − about) × R_i. Fills f.residual and f.torque_residual.
-void residual_forces(const TaylorHoodSpace& space, std::span<const double> residual, int marker,
-                     const Eigen::Vector2d& about, SurfaceForces& f);
+/// F = −Σ_{i ∈ Γ} R_i over the P2 nodes of `marker` (momentum rows of the unconstrained residual
+/// `residual`, in the solve's Laplacian form), and the torque −Σ (x_i − about) × R'_i from the residual
+/// `residual_true_stress` in the true-stress form μ(∇u + ∇uᵀ):∇φ. Why two forms: on a boundary in rigid
+/// motion the pseudo-traction μ ∂u/∂n − p n of the Laplacian form has the same resultant force as the true
+/// traction σn, but not the same moment (on a circle of radius R turning at ω they differ by 2π μ ω R²);
+/// the force is taken from the solve's own form, which is the variationally consistent (and more accurate)
+/// one. Fills f.residual and f.torque_residual.
+void residual_forces(const TaylorHoodSpace& space, std::span<const double> residual,
+                     std::span<const double> residual_true_stress, int marker, const Eigen::Vector2d& about,
+                     SurfaceForces& f);
 
 }  // namespace cosim::fluid

@@ -1,1 +1,27 @@
-# (to be written)
+# Tests of cosim::fluid (docs/fluid.md). Budget: the whole folder well under 6 minutes on one core (Release).
+cosim_add_test(NAME fluid_unit_tests
+  SOURCES test_reference_element.cpp test_taylor_hood_space.cpp test_solver_api.cpp
+  LIBS cosim::fluid cosim::options
+  LABELS unit TIMEOUT 120)
+target_include_directories(fluid_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/fluid/src")
+
+cosim_add_test(NAME fluid_verification_tests
+  SOURCES test_exact_flows.cpp test_kovasznay.cpp test_cavity.cpp test_time_order.cpp test_couette_torque.cpp
+          test_divergence_free_projection.cpp
+  LIBS cosim::fluid cosim::options
+  LABELS verification TIMEOUT 300)
+target_include_directories(fluid_verification_tests PRIVATE "${PROJECT_SOURCE_DIR}/fluid/src")
+
+cosim_add_test(NAME fluid_dfg_tests
+  SOURCES test_dfg.cpp
+  LIBS cosim::fluid cosim::options
+  LABELS verification TIMEOUT 600)
+
+# `fluid bench` end to end: the table, --json, and errors for bad input.
+add_test(NAME fluid_bench_poiseuille_json COMMAND fluid bench poiseuille --level 1 --json)
+set_tests_properties(fluid_bench_poiseuille_json PROPERTIES LABELS system TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "\"bench\":\"poiseuille\".*\"max_velocity_error\"")
+add_test(NAME fluid_bench_unknown_name COMMAND fluid bench no-such-bench)
+set_tests_properties(fluid_bench_unknown_name PROPERTIES LABELS system TIMEOUT 30 WILL_FAIL TRUE)
+add_test(NAME fluid_bench_bad_level COMMAND fluid bench cavity --level 99)
+set_tests_properties(fluid_bench_bad_level PROPERTIES LABELS system TIMEOUT 30 WILL_FAIL TRUE)

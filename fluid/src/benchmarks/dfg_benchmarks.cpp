@@ -24,7 +24,8 @@ constexpr int kInflow = 1, kWall = 2, kOutflow = 3, kCylinder = 4;
 
 /// Mesh of level L: the cylinder polygon has 24·2^L sides (vertices at angles 0 and π, so the Δp points are
 /// nodes); the local size h_c + 0.15 d grows with the distance d from the cylinder up to 0.08/2^L in the far
-/// field. About 17k, 65k and 260k DOFs at levels 0, 1, 2 (chosen by a parameter study at level 1: docs/fluid.md).
+/// field. About 22k, 65k and 250k DOFs at levels 1, 2, 3 (the grading chosen by a parameter study at level 2:
+/// docs/fluid.md).
 Mesh dfg_mesh(int level) {
   const int sides = 24 << level;
   const double h_cylinder = M_PI * kDiameter / sides;
@@ -105,7 +106,7 @@ Peak parabolic_peak(const std::vector<double>& t, const std::vector<double>& y, 
 }  // namespace
 
 BenchmarkResult run_dfg_2d1(const BenchmarkOptions& options) {
-  const int level = bench_support::level_or(options, 1, 0, 4, "dfg-2d1");
+  const int level = bench_support::level_or(options, 2, 0, 4, "dfg-2d1");
   const auto start = Clock::now();
   const double u_max = 0.3, u_mean = 2 * u_max / 3;
   DfgSetup dfg = make_dfg(level, [u_max](double) { return u_max; }, Linearization::Newton);
