@@ -1,0 +1,40 @@
+// `dem`: the polygonal DEM of the paper's Sec. 2 as a standalone program (dry runs).
+//
+//   dem run scenarios/default.yaml                 # run a scenario, write its HDF5 run file
+//   dem prepare scenarios/prepared/wide.yaml       # generate and settle a packing (Sec. 5.1)
+//   dem serve ipc:///tmp/dem.sock                  # solver process of the coupler (serve.cpp)
+//
+// This file only parses the command line; the commands live in the cosim::dem library (commands.hpp).
+#include "cosim/dem/commands.hpp"
+#include "serve.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace {
+
+void add_common_options(CLI::App& command, cosim::dem::CommandOptions& options) {
+  command.add_option("scenario", options.scenario, "scenario file (YAML)")->required();
+  command.add_option("--out", options.out, "output HDF5 file (default: output.file of the scenario)");
+  command.add_option("--set", options.overrides, "override a scenario value, key.path=value (repeatable)");
+  command.add_flag("--force", options.force, "replace an existing output file");
+  command.add_flag("--json", options.json, "print one line of JSON with the summary on stdout");
+  command.add_option("--log-level", options.log_level, "trace, debug, info, warn, error, critical, off");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dem: polygonal discrete element method (area-overlap contacts, Gear BDF2)"};
+  app.require_subcommand(1);
+  cosim::dem::CommandOptions run_options, prepare_options;
+  int exit_code = 0;
+  CLI::App* run = app.add_subcommand("run", "run a scenario and write its HDF5 run file");
+  add_common_options(*run, run_options);
+  run->callback([&] { exit_code = cosim::dem::run_command(run_options); });
+  CLI::App* prepare = app.add_subcommand("prepare", "generate and settle a packing (paper Sec. 5.1)");
+  add_common_options(*prepare, prepare_options);
+  prepare->callback([&] { exit_code = cosim::dem::prepare_command(prepare_options); });
+  cosim::dem::app::register_serve_command(app, exit_code);  // `dem serve` for the coupler (serve.*)
+  CLI11_PARSE(app, argc, argv);
+  return exit_code;
+}

@@ -1,0 +1,116 @@
+// The DEM's side of the coupling: cosim.proto requests -> Simulation (simulation.hpp).
+//   Hello        -> build the Simulation from the scenario (exactly as `dem run` does); reply the Handshake
+//                   and the Setup: body-frame outlines about the centroid, masses, inertias, dt, initial state
+//   StepRequest  -> set_external_loads (only when the request carries loads: a dry run then steps exactly like
+//                   `dem run`), one Gear BDF2 step, reply the states and wall velocities at the new time
+#include "serve.hpp"
+
+#include "cosim/dem/from_scenario.hpp"
+#include "cosim/dem/simulation.hpp"
+#include "cosim/scenario/loader.hpp"
+#include "cosim/version.hpp"
+#include "cosim/wire/solver_server.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <memory>
+#include <optional>
+
+namespace cosim::dem::app {
+namespace {
+
+std::vector<wire::WallVelocity> walls_of(const WallVelocities& w) {
+  return {{wire::Wall::bottom, w.floor}, {wire::Wall::left, w.left}, {wire::Wall::right, w.right},
+          {wire::Wall::top, w.lid}};
+}
+
+std::vector<wire::ParticleState> states_of(const Simulation& sim) {
+  std::vector<wire::ParticleState> out;
+  out.reserve(sim.particles().size());
+  std::uint32_t id = 0;
+  for (const auto& p : sim.particles()) out.push_back({id++, p.position, p.angle, p.velocity, p.angular_velocity});
+  return out;
+}
+
+class DemServer final : public wire::SolverBackend {
+ public:
+  Started start(const wire::Hello& hello) override {
+    const auto s = scenario::parse_scenario(hello.scenario_yaml, hello.scenario_name);
+    sim_.emplace(particles_from(s), parameters_from(s));
+    wire::Setup setup;
+    setup.box = {s.box.width, s.box.height, s.box.lid};
+    setup.dt = sim_->dt();
+    setup.start_time = sim_->time();
+    setup.end_time = s.time.end;
+    std::uint32_t id = 0;
+    for (const auto& p : sim_->particles()) setup.particles.push_back({id++, p.body, p.mass, p.inertia});
+    setup.initial = states_of(*sim_);
+    setup.walls = walls_of(sim_->wall_velocities(sim_->time()));
+    forces_.assign(sim_->particles().size(), Eigen::Vector2d::Zero());
+    torques_.assign(sim_->particles().size(), 0.0);
+
+    wire::Handshake h;
+    h.solver_name = "cosim-dem";
+    h.solver_version = std::string(cosim::kVersion) + " (" + cosim::kGitRevision + ")";
+    h.kind = wire::SolverKind::dem;
+    h.capabilities.provides_poses = true;
+    return {h, std::move(setup)};
+  }
+
+  wire::StepReply step(const wire::StepRequest& request) override {
+    if (!sim_) throw std::runtime_error("StepRequest before Hello");
+    const auto t0 = std::chrono::steady_clock::now();
+    if (std::abs(request.dt - sim_->dt()) > 1e-12 * sim_->dt())
+      throw std::runtime_error("StepRequest dt = " + std::to_string(request.dt) + " s, the DEM steps with dt = " +
+                               std::to_string(sim_->dt()) + " s");
+    if (!request.loads.empty()) {
+      if (request.loads.size() != forces_.size())
+        throw std::runtime_error("StepRequest has loads for " + std::to_string(request.loads.size()) + " of " +
+                                 std::to_string(forces_.size()) + " particles");
+      for (std::size_t i = 0; i < forces_.size(); ++i) {
+        forces_[i] = request.loads[i].force;
+        torques_[i] = request.loads[i].torque;
+      }
+      sim_->set_external_loads(forces_, torques_);
+    }
+    sim_->step();  // BlowUpError names the step, particle and a smaller dt: it reaches the coupler as an Error
+    wire::StepReply reply;
+    reply.step = request.step;
+    reply.time = sim_->time();
+    reply.states = states_of(*sim_);
+    reply.walls = walls_of(sim_->wall_velocities(sim_->time()));
+    reply.seconds.compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return reply;
+  }
+
+ private:
+  std::optional<Simulation> sim_;
+  std::vector<Eigen::Vector2d> forces_;
+  std::vector<double> torques_;
+};
+
+}  // namespace
+
+void register_serve_command(CLI::App& app, int& exit_code) {
+  auto* serve = app.add_subcommand("serve", "serve the coupler on ENDPOINT (ipc://path or tcp://host:port)");
+  struct Options {
+    std::string endpoint;
+    long parent_pid = 0;
+    double idle_timeout = 600.0;
+  };
+  auto options = std::make_shared<Options>();
+  serve->add_option("endpoint", options->endpoint, "ZeroMQ endpoint to bind")->required();
+  serve->add_option("--parent-pid", options->parent_pid, "exit when this process (the coupler) is gone");
+  serve->add_option("--idle-timeout", options->idle_timeout, "seconds to wait for the coupler's next message")
+      ->check(CLI::PositiveNumber);
+  serve->callback([options, &exit_code] {
+    DemServer server;
+    wire::ServeOptions serve_options;
+    serve_options.parent_pid = options->parent_pid;
+    serve_options.idle_timeout = std::chrono::milliseconds(static_cast<long>(options->idle_timeout * 1000));
+    exit_code = wire::serve(options->endpoint, server, serve_options);
+  });
+}
+
+}  // namespace cosim::dem::app

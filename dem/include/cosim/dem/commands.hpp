@@ -1,0 +1,34 @@
+#pragma once
+// The `dem` executable's commands as library functions (the app's main.cpp only parses the command line).
+//
+//   dem run SCENARIO.yaml [--out FILE.h5] [--set key=value ...] [--force] [--json] [--log-level L]
+//   dem prepare SCENARIO.yaml [...same options]
+//
+// Exit codes: 0 success; 2 bad input (scenario, particles, packing file) — detected before any output file is
+// created; 3 output problem (e.g. the output file exists and --force is not given); 4 the simulation blew up
+// (the run file keeps every frame written before); 1 anything else.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cosim::dem {
+
+struct CommandOptions {
+  std::filesystem::path scenario;
+  std::optional<std::filesystem::path> out;  ///< overrides output.file
+  std::vector<std::string> overrides;        ///< "key.path=value"
+  bool force = false;                        ///< replace an existing output file
+  bool json = false;                         ///< print one line of JSON with the summary on stdout
+  std::string log_level = "info";
+};
+
+/// Runs the scenario from t = 0 to time.end.
+int run_command(const CommandOptions& options);
+/// Generation and settling (Sec. 5.1): runs until the kinetic energy is below particles.generate.settle
+/// .kinetic_energy (after the free-fall time of the highest particle) or settle.max_time; the last frame of the
+/// output file is the settled packing, for `particles: {from: FILE.h5}`.
+int prepare_command(const CommandOptions& options);
+
+}  // namespace cosim::dem

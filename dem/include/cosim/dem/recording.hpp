@@ -1,0 +1,51 @@
+#pragma once
+// Writing a DEM run into the HDF5 run file (docs/output.md) and the time loop with its output schedule.
+
+#include "cosim/dem/simulation.hpp"
+#include "cosim/output/progress.hpp"
+#include "cosim/output/run_file.hpp"
+
+#include <functional>
+#include <optional>
+
+namespace cosim::dem {
+
+/// /particles/{vertices, offsets, mass, inertia} of the particles.
+output::ParticleShapes particle_shapes(std::span<const Particle> particles);
+
+/// Owns nothing: writes /particles, the /dem attributes (dt, material, model choices) and, per output step, the
+/// contract series and frames plus /series/contacts (count, 1) and /series/wall_force (4×2, N/m: force of the
+/// particles on floor, left, right, lid).
+class Recorder {
+ public:
+  Recorder(output::RunFile& file, const Simulation& simulation);
+  /// One series row, and a frame when `with_frame`.
+  void record(const Simulation& simulation, bool with_frame);
+
+ private:
+  output::RunFile& file_;
+  output::AppendableDataset* contacts_;
+  output::AppendableDataset* wall_force_;
+  std::vector<double> angle_, angular_velocity_;
+  std::vector<Eigen::Vector2d> position_, velocity_;
+};
+
+/// When rows and frames are written: at t = 0, then every `interval`, and at every step inside `window`.
+struct OutputSchedule {
+  double interval = 1e-3;                         ///< s
+  std::optional<std::pair<double, double>> window;  ///< [start, end], s
+};
+
+struct DriveResult {
+  std::int64_t steps = 0;         ///< steps taken by this call
+  double wall_seconds = 0.0;
+  std::int64_t contacts = 0;      ///< contacts evaluated by this call
+};
+
+/// Steps until time ≥ end_time or `stop` (checked after every step) returns true, recording by `schedule`
+/// (recorder may be null) and always recording a final frame at the last step. BlowUpError propagates after the
+/// rows and frames written so far are flushed (the RunFile flushes on every append).
+DriveResult drive(Simulation& simulation, double end_time, const OutputSchedule& schedule, Recorder* recorder,
+                  output::ProgressReporter* progress, const std::function<bool(const Simulation&)>& stop = {});
+
+}  // namespace cosim::dem

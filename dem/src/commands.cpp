@@ -1,0 +1,147 @@
+#include "cosim/dem/commands.hpp"
+
+#include "cosim/dem/from_scenario.hpp"
+#include "cosim/dem/recording.hpp"
+#include "cosim/output/logging.hpp"
+#include "cosim/output/summary.hpp"
+#include "cosim/scenario/loader.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace cosim::dem {
+namespace {
+
+enum ExitCode { kOk = 0, kOther = 1, kBadInput = 2, kOutputError = 3, kBlowUp = 4 };
+
+struct Prepared {
+  scenario::Scenario scenario;
+  std::vector<Particle> particles;
+  Parameters parameters;
+  std::filesystem::path output;
+};
+
+// Everything that can be wrong with the input is found here, before any file is created.
+Prepared load(const CommandOptions& options) {
+  Prepared p;
+  p.scenario = scenario::load_scenario(options.scenario, options.overrides);
+  p.parameters = parameters_from(p.scenario);
+  p.particles = particles_from(p.scenario);
+  p.output = options.out ? *options.out : p.scenario.output.file;
+  return p;
+}
+
+OutputSchedule schedule_of(const scenario::Scenario& s) {
+  OutputSchedule schedule;
+  schedule.interval = s.output.interval;
+  if (s.output.window) schedule.window = std::make_pair(s.output.window->start, s.output.window->end);
+  return schedule;
+}
+
+double settle_threshold(const scenario::Scenario& s) {
+  if (const auto* g = std::get_if<scenario::Generate>(&s.particles)) return g->settle.kinetic_energy;
+  return scenario::Settle{}.kinetic_energy;
+}
+double settle_max_time(const scenario::Scenario& s) {
+  if (const auto* g = std::get_if<scenario::Generate>(&s.particles)) return g->settle.max_time;
+  return scenario::Settle{}.max_time;
+}
+
+int execute(const CommandOptions& options, bool prepare) {
+  output::setup_logging("dem", output::parse_log_level(options.log_level));
+  Prepared input;
+  std::optional<Simulation> sim;
+  try {
+    input = load(options);
+    sim.emplace(std::move(input.particles), input.parameters);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kBadInput;
+  }
+  const scenario::Scenario& s = input.scenario;
+  spdlog::info("{} particles; dt = {:.4g} s ({})", sim->particles().size(), sim->dt(),
+               input.parameters.dt ? "time.dt" : "chosen: time.dt_safety * pi * sqrt(m_min / Y)");
+
+  std::optional<output::RunFile> file;
+  std::optional<Recorder> recorder;
+  try {
+    output::RunFileOptions file_options;
+    file_options.overwrite = options.force ? output::OverwritePolicy::kOverwrite : output::OverwritePolicy::kRefuse;
+    file_options.xdmf = s.output.xdmf;
+    file.emplace(output::RunFile::create(input.output, prepare ? "dem prepare" : "dem run", s.resolved_yaml, file_options));
+    recorder.emplace(*file, *sim);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kOutputError;
+  }
+
+  double end_time = s.time.end;
+  std::function<bool(const Simulation&)> stop;
+  if (prepare) {
+    // Settled: kinetic energy below the threshold, once the highest particle has had time to fall.
+    double top = 0.0;
+    for (const Particle& p : sim->particles()) top = std::max(top, p.position.y());
+    const double g = std::max(input.parameters.gravity.norm(), 1e-12);
+    const double fall_time = std::sqrt(2.0 * top / g);
+    const double threshold = settle_threshold(s);
+    end_time = settle_max_time(s);
+    stop = [=](const Simulation& sm) { return sm.time() > fall_time && sm.kinetic_energy() < threshold; };
+    spdlog::info("settling until the kinetic energy is below {:.3g} J/m (after t = {:.3g} s) or t = {:.3g} s", threshold,
+                 fall_time, end_time);
+  }
+  output::ProgressReporter progress(end_time);
+  DriveResult result;
+  try {
+    result = drive(*sim, end_time, schedule_of(s), &*recorder, &progress, stop);
+  } catch (const BlowUpError& e) {
+    spdlog::error("{}", e.what());
+    spdlog::error("the frames written up to step {} are kept in {}", sim->step_count(), input.output.string());
+    return kBlowUp;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kOther;
+  }
+  if (prepare && sim->kinetic_energy() >= settle_threshold(s))
+    spdlog::warn("not settled at t = {:.3g} s: kinetic energy {:.3g} J/m (threshold {:.3g}); the last frame is used anyway",
+                 sim->time(), sim->kinetic_energy(), settle_threshold(s));
+  file->close();
+
+  output::RunSummary summary;
+  summary.program = "dem";
+  summary.steps = result.steps;
+  summary.simulated_time = sim->time();
+  summary.wall_time = result.wall_seconds;
+  summary.particles = static_cast<std::int64_t>(sim->particles().size());
+  summary.final_com = sim->centre_of_mass();
+  summary.output_path = input.output.string();
+  const double wall = std::max(result.wall_seconds, 1e-9);
+  const Eigen::Vector2d com = sim->centre_of_mass();
+  summary.extra = {{"simulated_time", sim->time()},
+                   {"wall_seconds", result.wall_seconds},
+                   {"steps_per_second", static_cast<double>(result.steps) / wall},
+                   {"particle_steps_per_second", static_cast<double>(result.steps) * static_cast<double>(sim->particles().size()) / wall},
+                   {"contacts_per_second", static_cast<double>(result.contacts) / wall},
+                   {"final_com", {com.x(), com.y()}},
+                   {"dt", sim->dt()},
+                   {"output", input.output.string()}};
+  if (options.json) {
+    std::cerr << output::summary_paragraph(summary) << '\n';
+    std::cout << output::summary_json_line(summary) << std::endl;
+  } else {
+    std::cout << output::summary_paragraph(summary) << '\n'
+              << "contacts per second: " << static_cast<double>(result.contacts) / wall << ", particle-steps per second: "
+              << static_cast<double>(result.steps) * static_cast<double>(sim->particles().size()) / wall << std::endl;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int run_command(const CommandOptions& options) { return execute(options, false); }
+int prepare_command(const CommandOptions& options) { return execute(options, true); }
+
+}  // namespace cosim::dem
