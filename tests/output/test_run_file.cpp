@@ -210,6 +210,37 @@ TEST(RunFileReader, FilesMissingTheContractAreNamed) {
             (folder / "broken.h5").string() + ": missing dataset /frames/position");
 }
 
+TEST(RunFileReader, InconsistentParticleOffsetsAreNamed) {
+  const auto path = scratch_folder() / "offsets.h5";
+  {
+    // A file whose offsets claim 8 vertices where 7 are stored (e.g. from another tool).
+    RunFile run = RunFile::create(path, "dem", kScenario);
+    run.write_particles(testing::two_particles());
+  }
+  {
+    const RunFileReader reader(path);
+    EXPECT_EQ(reader.particles().offsets, (std::vector<std::int64_t>{0, 3, 7}));
+  }
+  H5File copy = H5File::create(path.parent_path() / "bad.h5", OverwritePolicy::kRefuse);
+  const RunFileReader good(path);
+  for (const char* name : {"program", "version", "git_revision", "created"}) {
+    copy.set_attribute("/", name, good.file().string_attribute("/", name));
+  }
+  copy.write_string_dataset("/scenario", good.scenario_yaml());
+  for (const char* dataset : {"/series/time", "/series/com", "/series/kinetic_energy", "/series/potential_energy",
+                              "/frames/time", "/frames/position", "/frames/angle", "/frames/velocity",
+                              "/frames/angular_velocity", "/particles/vertices", "/particles/mass",
+                              "/particles/inertia"}) {
+    copy.write_dataset(dataset, good.file().read_doubles(dataset), good.file().dataset_shape(dataset));
+  }
+  copy.write_dataset("/particles/offsets", std::vector<std::int64_t>{0, 3, 8}, {3});
+  copy.close();
+  const RunFileReader bad(path.parent_path() / "bad.h5");
+  EXPECT_EQ(error_of([&] { bad.particles(); }),
+            (path.parent_path() / "bad.h5").string() +
+                ": /particles/offsets must run from 0 to the number of vertices (7)");
+}
+
 // A P2 mesh of the unit square in two triangles, then a re-mesh in four triangles around the centre.
 struct TwoMeshes {
   std::vector<Eigen::Vector2d> nodes_a{{0, 0}, {1, 0}, {1, 1}, {0, 1},                       // vertices

@@ -126,6 +126,21 @@ ParticleShapes RunFileReader::particles() const {
   shapes.vertices = to_points(file_.read_doubles("/particles/vertices"));
   shapes.mass = file_.read_doubles("/particles/mass");
   shapes.inertia = file_.read_doubles("/particles/inertia");
+  // A file from elsewhere (particles.from) is checked before anyone indexes with it.
+  const std::size_t n = shapes.offsets.size() - 1;
+  const auto bad = [&](const std::string& what) { return OutputError(file_.path().string() + ": /particles/" + what); };
+  if (file_.dataset_shape("/particles/vertices") != Shape{shapes.vertices.size(), 2}) {
+    throw bad("vertices must have shape M×2");
+  }
+  if (shapes.mass.size() != n || shapes.inertia.size() != n) throw bad("mass and inertia need N = offsets - 1 entries");
+  if (shapes.offsets.front() != 0 || shapes.offsets.back() != static_cast<std::int64_t>(shapes.vertices.size())) {
+    throw bad("offsets must run from 0 to the number of vertices (" + std::to_string(shapes.vertices.size()) + ")");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (shapes.offsets[i + 1] - shapes.offsets[i] < 3) {
+      throw bad("offsets: particle " + std::to_string(i) + " has fewer than 3 vertices");
+    }
+  }
   return shapes;
 }
 
