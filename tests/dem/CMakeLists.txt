@@ -4,6 +4,6 @@ cosim_add_test(NAME test_dem_units
   LIBS cosim::dem
   LABELS unit TIMEOUT 60)
 cosim_add_test(NAME test_dem_verification
-  SOURCES test_restitution.cpp test_incline.cpp test_momentum.cpp test_sound_speed.cpp test_energy_convergence.cpp
+  SOURCES test_restitution.cpp test_incline.cpp test_momentum.cpp test_sound_speed.cpp test_energy_convergence.cpp test_generation.cpp
   LIBS cosim::dem
   LABELS verification TIMEOUT 240)
