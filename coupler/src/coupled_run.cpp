@@ -141,9 +141,9 @@ void CoupledRun::check_dem_reply(const wire::StepReply& reply, double expected_t
 }
 
 void CoupledRun::report_state() {
-  StepState state{step_, time_, &states_, &walls_, fluid_ ? &fluid_loads_ : nullptr};
+  StepState state{step_, time_, &states_, &walls_, fluid_ ? &fluid_loads_ : nullptr, finished()};
   std::optional<wire::FluidFrame> frame;
-  if (fluid_ && fluid_->handshake().capabilities.provides_fluid_fields && observer_.frame_due(step_, time_)) {
+  if (fluid_ && fluid_->handshake().capabilities.provides_fluid_fields && observer_.frame_due(step_, time_, state.last)) {
     const auto t0 = Clock::now();
     frame = fluid_->request<wire::FluidFrame>(wire::FrameRequest{fluid_step_ - 1});
     seconds_.messaging += seconds_since(t0);

@@ -5,12 +5,12 @@
 namespace cosim::coupler {
 
 bool OutputSchedule::due(double time) const {
-  if (window_ && time >= window_->start && time <= window_->end) return true;
-  return time >= next_ - 1e-9 * interval_;
+  if (window_ && time >= window_->start - half_step_ && time <= window_->end + half_step_) return true;
+  return time >= next_ - half_step_;
 }
 
 void OutputSchedule::written(double time) {
-  next_ = (std::floor(time / interval_ + 1e-9) + 1.0) * interval_;
+  while (next_ <= time + half_step_) next_ += interval_;  // accumulated exactly as drive() does
 }
 
 RunRecorder::RunRecorder(output::RunFile& file, const scenario::Scenario& scenario, bool with_fluid, bool fluid_fields)
@@ -18,7 +18,7 @@ RunRecorder::RunRecorder(output::RunFile& file, const scenario::Scenario& scenar
       gravity_(scenario.gravity),
       with_fluid_(with_fluid),
       fluid_fields_(fluid_fields),
-      schedule_(scenario.output) {}
+      output_(scenario.output) {}
 
 void RunRecorder::on_setup(const wire::Setup& dem_setup) {
   output::ParticleShapes shapes;
@@ -29,6 +29,7 @@ void RunRecorder::on_setup(const wire::Setup& dem_setup) {
     shapes.mass.push_back(p.mass);
     shapes.inertia.push_back(p.inertia);
   }
+  schedule_.emplace(output_, dem_setup.start_time, dem_setup.dt);
   mass_ = shapes.mass;
   inertia_ = shapes.inertia;
   file_.write_particles(shapes);
@@ -46,8 +47,12 @@ void RunRecorder::on_setup(const wire::Setup& dem_setup) {
   }
 }
 
+bool RunRecorder::frame_due(std::uint64_t step, double time, bool last) const {
+  return (last && last_written_ != step) || schedule_->due(time);
+}
+
 void RunRecorder::on_state(const StepState& state, const wire::FluidFrame* fluid_frame) {
-  if (!schedule_.due(state.time)) return;
+  if (!frame_due(state.step, state.time, state.last)) return;
   const auto& states = *state.states;
   const std::size_t n = states.size();
   std::vector<Eigen::Vector2d> position(n), velocity(n);
@@ -70,7 +75,8 @@ void RunRecorder::on_state(const StepState& state, const wire::FluidFrame* fluid
   file_.append_series({state.time, step, *last_com_, kinetic, potential});
   if (with_fluid_) write_fluid(state, fluid_frame);
   file_.append_frame({state.time, step, position, angle, velocity, angular_velocity});
-  schedule_.written(state.time);
+  schedule_->written(state.time);
+  last_written_ = state.step;
 }
 
 void RunRecorder::write_fluid(const StepState& state, const wire::FluidFrame* fluid_frame) {

@@ -14,3 +14,8 @@ target_compile_definitions(fake_dem_hangs PRIVATE FAKE_DEM_HANG_AT_STEP=5)
 cosim_add_test(NAME test_coupler_system SOURCES test_faults.cpp test_drag_law.cpp coupler_harness.cpp
   LIBS cosim::coupler cosim::output LABELS system TIMEOUT 120)
 add_dependencies(test_coupler_system coupler drag_fluid fake_dem fake_dem_dies fake_dem_hangs)
+
+# With the real DEM (dem serve): the dry identity with `dem run`, and the cost of sub-cycling.
+cosim_add_test(NAME test_coupler_with_dem SOURCES test_dry_identity.cpp test_subcycling.cpp coupler_harness.cpp
+  LIBS cosim::coupler cosim::output LABELS verification TIMEOUT 180)
+add_dependencies(test_coupler_with_dem coupler drag_fluid dem)

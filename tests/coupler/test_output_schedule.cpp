@@ -1,5 +1,5 @@
-// Output cadence: the initial state, then the first state at or after every multiple of the interval, and every
-// state inside the window.
+// Output cadence, the rule of `dem run`: the initial state, then the first state within half a step of or after
+// each output time, and every state inside the window (widened by half a step).
 #include "cosim/coupler/run_recorder.hpp"
 
 #include <gtest/gtest.h>
@@ -7,11 +7,11 @@
 namespace cosim::coupler {
 namespace {
 
-TEST(OutputSchedule, WritesTheFirstStateAtOrAfterEachMultipleOfTheInterval) {
+TEST(OutputSchedule, WritesTheFirstStateWithinHalfAStepOfOrAfterEachOutputTime) {
   scenario::Output o;
   o.interval = 1e-3;
-  OutputSchedule s(o);
   const double dt = 3e-4;
+  OutputSchedule s(o, 0.0, dt);
   std::vector<int> written;
   for (int n = 0; n <= 20; ++n) {
     const double t = n * dt;
@@ -20,15 +20,15 @@ TEST(OutputSchedule, WritesTheFirstStateAtOrAfterEachMultipleOfTheInterval) {
       s.written(t);
     }
   }
-  // t = 0, then the first n with n*0.3 ms >= 1, 2, 3, 4, 5, 6 ms: n = 4, 7, 10, 14, 17, 20.
-  EXPECT_EQ(written, (std::vector<int>{0, 4, 7, 10, 14, 17, 20}));
+  // t = 0, then the first n with n·0.3 ms >= (1, 2, 3, 4, 5, 6 ms) - 0.15 ms: n = 3, 7, 10, 13, 17, 20.
+  EXPECT_EQ(written, (std::vector<int>{0, 3, 7, 10, 13, 17, 20}));
 }
 
 TEST(OutputSchedule, WritesEveryStateInsideTheWindow) {
   scenario::Output o;
   o.interval = 1.0;
   o.window = scenario::TimeWindow{0.3, 0.5};
-  OutputSchedule s(o);
+  OutputSchedule s(o, 0.0, 0.1);
   int count = 0;
   for (int n = 0; n <= 10; ++n) {
     const double t = 0.1 * n;
@@ -37,7 +37,7 @@ TEST(OutputSchedule, WritesEveryStateInsideTheWindow) {
       s.written(t);
     }
   }
-  // t = 0, 0.3, 0.4, 0.5 (the window, the 0.1 grid makes 0.3 = 0.30000000000000004 > 0.3), 1.0.
+  // t = 0, 0.3, 0.4, 0.5 (the window), 1.0.
   EXPECT_EQ(count, 5);
 }
 

@@ -16,6 +16,7 @@ struct StepState {
   const std::vector<wire::WallVelocity>* walls = nullptr;
   /// The latest fluid solution (N, pressure and viscous parts), null in a dry run.
   const std::vector<wire::FluidLoad>* fluid_loads = nullptr;
+  bool last = false;  ///< the last state of the run (the end time is reached)
 };
 
 class RunObserver {
@@ -24,7 +25,7 @@ class RunObserver {
   /// The DEM's Setup (full outlines), before the first step.
   virtual void on_setup(const wire::Setup& dem_setup) = 0;
   /// Whether a frame will be written for the state at `step`, `time` (then the loop fetches fluid fields).
-  virtual bool frame_due(std::uint64_t step, double time) const = 0;
+  virtual bool frame_due(std::uint64_t step, double time, bool last) const = 0;
   /// Called for the initial state and after every DEM step. `fluid_frame` is set when frame_due() said so and
   /// the fluid provides fields.
   virtual void on_state(const StepState& state, const wire::FluidFrame* fluid_frame) = 0;

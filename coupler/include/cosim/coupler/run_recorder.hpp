@@ -14,11 +14,14 @@
 
 namespace cosim::coupler {
 
-/// When output is written: the initial state, then the first state at or after each multiple of
-/// output.interval, and every state inside output.window (pure value type).
+/// When output is written — the rule of `dem run` (dem/src/recording.cpp, drive()), so that a dry run through
+/// the coupler writes the same frames: the initial state, then the first state within half a step of or after
+/// each output time (output times advance by output.interval from the start), every state inside
+/// output.window (widened by half a step), and the last state of the run. Pure value type.
 class OutputSchedule {
  public:
-  explicit OutputSchedule(const scenario::Output& output) : interval_(output.interval), window_(output.window) {}
+  OutputSchedule(const scenario::Output& output, double start_time, double dt)
+      : interval_(output.interval), window_(output.window), half_step_(0.5 * dt), next_(start_time) {}
   bool due(double time) const;
   /// Records that the state at `time` was written.
   void written(double time);
@@ -26,7 +29,8 @@ class OutputSchedule {
  private:
   double interval_;
   std::optional<scenario::TimeWindow> window_;
-  double next_ = 0.0;  // s, the next multiple of interval due
+  double half_step_;
+  double next_;  // s, the next output time
 };
 
 class RunRecorder final : public RunObserver {
@@ -35,7 +39,7 @@ class RunRecorder final : public RunObserver {
   RunRecorder(output::RunFile& file, const scenario::Scenario& scenario, bool with_fluid, bool fluid_fields);
 
   void on_setup(const wire::Setup& dem_setup) override;
-  bool frame_due(std::uint64_t step, double time) const override { return schedule_.due(time); }
+  bool frame_due(std::uint64_t step, double time, bool last) const override;
   void on_state(const StepState& state, const wire::FluidFrame* fluid_frame) override;
 
   std::optional<Eigen::Vector2d> last_com() const { return last_com_; }
@@ -47,7 +51,9 @@ class RunRecorder final : public RunObserver {
   Eigen::Vector2d gravity_;
   bool with_fluid_;
   bool fluid_fields_;
-  OutputSchedule schedule_;
+  std::optional<OutputSchedule> schedule_;  // from on_setup (needs dt)
+  const scenario::Output& output_;
+  std::optional<std::uint64_t> last_written_;
   std::vector<double> mass_, inertia_;
   std::optional<Eigen::Vector2d> last_com_;
   // Fluid forces when the fluid provides no fields (else RunFile::append_fluid_frame writes them).
