@@ -78,6 +78,49 @@ TEST(Xdmf, RegeneratedFromTheFileAloneTheSidecarIsTheSame) {
   EXPECT_EQ(testing::file_bytes(xdmf_path_for(path)), written);
 }
 
+// Copies every dataset of `from` into `to` (as a writer killed inside a flush would leave it: /frames/velocity with
+// one row more than the committed frames).
+void copy_with_an_uncommitted_velocity_row(const H5File& from, H5File& to, const std::string& group = "/") {
+  for (const std::string& name : from.children(group)) {
+    const std::string path = (group == "/" ? "/" : group + "/") + name;
+    if (!from.is_dataset(path)) {
+      copy_with_an_uncommitted_velocity_row(from, to, path);
+    } else if (path == "/scenario") {
+      to.write_string_dataset(path, from.read_string_dataset(path));
+    } else if (from.dataset_type(path) == ElementType::kInt64) {
+      to.write_dataset(path, from.read_int64s(path), from.dataset_shape(path));
+    } else {
+      std::vector<double> values = from.read_doubles(path);
+      Shape shape = from.dataset_shape(path);
+      if (path == "/frames/velocity") {
+        values.resize(values.size() + values.size() / shape[0], -1.0);
+        ++shape[0];
+      }
+      to.write_dataset(path, values, shape);
+    }
+  }
+}
+
+TEST(Xdmf, SidecarOfAFileKilledInsideAFlushDeclaresTheStoredShapes) {
+  if (!python_h5py_available()) GTEST_SKIP() << "/usr/bin/python3 with h5py (python3-h5py) is not installed";
+  const auto path = write_coupled_run(scratch_folder());
+  const auto killed = path.parent_path() / "killed.h5";
+  {
+    const RunFileReader reader(path);
+    H5File copy = H5File::create(killed, OverwritePolicy::kRefuse);
+    copy_with_an_uncommitted_velocity_row(reader.file(), copy);
+    for (const char* name : {"program", "version", "git_revision", "created"}) {
+      copy.set_attribute("/", name, reader.file().string_attribute("/", name));
+    }
+    copy.set_attribute("/frames", "count", std::int64_t{4});
+    copy.set_attribute("/series", "rows", std::int64_t{0});
+  }
+  const RunFileReader reader(killed);
+  EXPECT_EQ(reader.frame_count(), 4U);
+  EXPECT_EQ(reader.file().dataset_shape("/frames/velocity"), (Shape{5, 2, 2}));
+  EXPECT_EQ(check_xdmf(write_xdmf_sidecar(killed), 4), 0);
+}
+
 TEST(Xdmf, AtomicWriteReplacesTheFileAndLeavesNoTemporary) {
   const auto folder = scratch_folder();
   write_file_atomically(folder / "a.xmf", "first");
@@ -96,7 +139,9 @@ TEST(Xdmf, ParticlesOnlyDocumentHasOneCollectionWithOneGridPerFrame) {
   d.particle_count = 2;
   d.vertex_count = 7;
   d.topology_length = 11;
-  d.frame_rows = 3;
+  for (const char* path : {"/frames/world_vertices", "/frames/velocity", "/frames/angle", "/frames/angular_velocity"}) {
+    d.stored_rows[path] = 3;
+  }
   const std::string text = xdmf_document(d);
   std::size_t grids = 0;
   for (std::size_t at = text.find("<Grid Name=\"particles\" GridType=\"Uniform\">"); at != std::string::npos;

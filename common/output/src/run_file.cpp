@@ -137,11 +137,13 @@ struct RunFile::State {
 
   void write_xdmf() {
     xdmf.frame_times.resize(frames);
-    xdmf.frame_rows = frames;
+    for (const char* path : {"/frames/world_vertices", "/frames/velocity", "/frames/angle", "/frames/angular_velocity"}) {
+      xdmf.stored_rows[path] = frames;
+    }
     if (fluid) {
-      xdmf.fluid_node_rows = static_cast<std::size_t>(fluid->node_rows);
-      xdmf.fluid_pressure_rows = static_cast<std::size_t>(fluid->pressure_rows);
-      xdmf.fluid_triangle_rows = fluid->mesh_triangles ? fluid->mesh_triangles->values().rows() : 0;
+      xdmf.stored_rows["/fluid/nodes"] = xdmf.stored_rows["/fluid/velocity"] = static_cast<std::size_t>(fluid->node_rows);
+      xdmf.stored_rows["/fluid/pressure"] = static_cast<std::size_t>(fluid->pressure_rows);
+      xdmf.stored_rows["/fluid/mesh/triangles"] = fluid->mesh_triangles ? fluid->mesh_triangles->values().rows() : 0;
     }
     const auto start = std::chrono::steady_clock::now();
     write_file_atomically(xdmf_path_for(file.path()), xdmf_document(xdmf));

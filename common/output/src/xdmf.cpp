@@ -48,11 +48,16 @@ void hyperslab(std::ostringstream& out, const std::string& h5_file, const Hdf5Ar
       << indent << "</DataItem>\n";
 }
 
+std::size_t rows_of(const XdmfDescription& d, const std::string& path) {
+  const auto found = d.stored_rows.find(path);
+  if (found == d.stored_rows.end()) throw OutputError(d.h5_file_name + ": " + path + ": no stored row count for XDMF");
+  return found->second;
+}
+
 void particle_grid(std::ostringstream& out, const XdmfDescription& d, std::size_t frame) {
   const std::string& h5 = d.h5_file_name;
   const std::size_t n = d.particle_count;
   const std::size_t m = d.vertex_count;
-  const std::size_t rows = d.frame_rows;
   const std::string in = "        ";
   out << "      <Grid Name=\"particles\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << number(d.frame_times[frame]) << "\"/>\n"
@@ -61,14 +66,14 @@ void particle_grid(std::ostringstream& out, const XdmfDescription& d, std::size_
       << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/particles/xdmf_topology</DataItem>\n"
       << "        </Topology>\n"
       << "        <Geometry GeometryType=\"XY\">\n";
-  hyperslab(out, h5, {"/frames/world_vertices", {rows, m, 2}}, {frame, 0, 0}, {1, m, 2}, {m, 2}, in + "  ");
+  hyperslab(out, h5, {"/frames/world_vertices", {rows_of(d, "/frames/world_vertices"), m, 2}}, {frame, 0, 0}, {1, m, 2}, {m, 2}, in + "  ");
   out << "        </Geometry>\n"
       << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Cell\">\n";
-  hyperslab(out, h5, {"/frames/velocity", {rows, n, 2}}, {frame, 0, 0}, {1, n, 2}, {n, 2}, in + "  ");
+  hyperslab(out, h5, {"/frames/velocity", {rows_of(d, "/frames/velocity"), n, 2}}, {frame, 0, 0}, {1, n, 2}, {n, 2}, in + "  ");
   out << "        </Attribute>\n";
   for (const char* scalar : {"angle", "angular_velocity"}) {
     out << "        <Attribute Name=\"" << scalar << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
-    hyperslab(out, h5, {std::string("/frames/") + scalar, {rows, n}}, {frame, 0}, {1, n}, {n}, in + "  ");
+    hyperslab(out, h5, {std::string("/frames/") + scalar, {rows_of(d, std::string("/frames/") + scalar), n}}, {frame, 0}, {1, n}, {n}, in + "  ");
     out << "        </Attribute>\n";
   }
   out << "      </Grid>\n";
@@ -84,19 +89,19 @@ void fluid_grid(std::ostringstream& out, const XdmfDescription& d, std::size_t f
   out << "      <Grid Name=\"fluid\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << number(d.frame_times[frame]) << "\"/>\n"
       << "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << t << "\">\n";
-  hyperslab(out, h5, {"/fluid/mesh/triangles", {d.fluid_triangle_rows, npt}, true},
+  hyperslab(out, h5, {"/fluid/mesh/triangles", {rows_of(d, "/fluid/mesh/triangles"), npt}, true},
             {static_cast<std::size_t>(f.triangle_offset), 0}, {t, 3}, {t, 3}, in);
   out << "        </Topology>\n"
       << "        <Geometry GeometryType=\"XY\">\n";
-  hyperslab(out, h5, {"/fluid/nodes", {d.fluid_node_rows, 2}}, {static_cast<std::size_t>(f.node_offset), 0},
+  hyperslab(out, h5, {"/fluid/nodes", {rows_of(d, "/fluid/nodes"), 2}}, {static_cast<std::size_t>(f.node_offset), 0},
             {kp, 2}, {kp, 2}, in);
   out << "        </Geometry>\n"
       << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
-  hyperslab(out, h5, {"/fluid/velocity", {d.fluid_node_rows, 2}}, {static_cast<std::size_t>(f.node_offset), 0},
+  hyperslab(out, h5, {"/fluid/velocity", {rows_of(d, "/fluid/velocity"), 2}}, {static_cast<std::size_t>(f.node_offset), 0},
             {kp, 2}, {kp, 2}, in);
   out << "        </Attribute>\n"
       << "        <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-  hyperslab(out, h5, {"/fluid/pressure", {d.fluid_pressure_rows}}, {static_cast<std::size_t>(f.pressure_offset)},
+  hyperslab(out, h5, {"/fluid/pressure", {rows_of(d, "/fluid/pressure")}}, {static_cast<std::size_t>(f.pressure_offset)},
             {kp}, {kp}, in);
   out << "        </Attribute>\n"
       << "      </Grid>\n";
@@ -164,7 +169,9 @@ std::filesystem::path write_xdmf_sidecar(const std::filesystem::path& h5_path) {
       file.is_dataset("/frames/world_vertices")) {
     d.vertex_count = file.dataset_shape("/particles/vertices").at(0);
     d.topology_length = file.dataset_shape("/particles/xdmf_topology").at(0);
-    d.frame_rows = file.dataset_shape("/frames/world_vertices").at(0);
+    for (const char* path : {"/frames/world_vertices", "/frames/velocity", "/frames/angle", "/frames/angular_velocity"}) {
+      d.stored_rows[path] = file.dataset_shape(path).at(0);
+    }
   }
   if (file.is_dataset("/fluid/frame_mesh") && file.is_dataset("/fluid/mesh/triangles") && frames > 0) {
     const std::vector<std::int64_t> frame_mesh = file.read_int64_rows("/fluid/frame_mesh", 0, frames);
@@ -173,9 +180,9 @@ std::filesystem::path write_xdmf_sidecar(const std::filesystem::path& h5_path) {
     const std::vector<std::int64_t> triangle_offsets = file.read_int64s("/fluid/mesh/triangles_offsets");
     const std::vector<std::int64_t> vertex_counts = file.read_int64s("/fluid/mesh/vertex_count");
     d.nodes_per_triangle = static_cast<int>(file.dataset_shape("/fluid/mesh/triangles").at(1));
-    d.fluid_node_rows = file.dataset_shape("/fluid/nodes").at(0);
-    d.fluid_pressure_rows = file.dataset_shape("/fluid/pressure").at(0);
-    d.fluid_triangle_rows = file.dataset_shape("/fluid/mesh/triangles").at(0);
+    for (const char* path : {"/fluid/nodes", "/fluid/velocity", "/fluid/pressure", "/fluid/mesh/triangles"}) {
+      d.stored_rows[path] = file.dataset_shape(path).at(0);
+    }
     for (std::size_t f = 0; f < frames; ++f) {
       const auto version = static_cast<std::size_t>(frame_mesh[f]);
       if (frame_mesh[f] < 0 || version >= vertex_counts.size() || version + 1 >= triangle_offsets.size()) {

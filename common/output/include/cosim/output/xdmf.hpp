@@ -4,6 +4,7 @@
 // holds no data of its own: every array is a reference (HyperSlab of one frame) into the HDF5 file.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,11 +18,9 @@ struct XdmfDescription {
   std::size_t particle_count = 0;      // N
   std::size_t vertex_count = 0;        // M, rows of /particles/vertices and of each /frames/world_vertices frame
   std::size_t topology_length = 0;     // length of /particles/xdmf_topology (Mixed topology: 3, n, i0..in-1 per polygon)
-  // First dimensions of the referenced datasets as stored (≥ the committed counts after a killed run).
-  std::size_t frame_rows = 0;          // /frames/world_vertices, /frames/velocity, ...
-  std::size_t fluid_node_rows = 0;     // /fluid/nodes, /fluid/velocity
-  std::size_t fluid_pressure_rows = 0; // /fluid/pressure
-  std::size_t fluid_triangle_rows = 0; // /fluid/mesh/triangles
+  // First dimension of each referenced dataset as stored, by HDF5 path. After a run killed inside a flush these
+  // may differ from each other and exceed the committed counts (the sidecar must declare what is stored).
+  std::map<std::string, std::size_t> stored_rows;
   // Fluid (present when !fluid_frames.empty()), one entry per frame with fluid data:
   struct FluidFrameRef {
     std::int64_t mesh_version = 0;
