@@ -207,6 +207,7 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
 }
 
 StepReport PoreFlow::solve_steady() { return impl_->solver->solve_steady(); }
+void PoreFlow::set_state(const FlowState& state) { impl_->solver->set_state(state); }
 
 double PoreFlow::time() const { return impl_->solver->time(); }
 int PoreFlow::core_count() const { return static_cast<int>(impl_->config.cores.size()); }

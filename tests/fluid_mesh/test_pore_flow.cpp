@@ -103,5 +103,37 @@ TEST(PoreFlow, RotatingCoreKeepsTheFluidAreaThroughRemeshing) {
   EXPECT_LT(torque, 0);  // the fluid resists a counter-clockwise rotation
 }
 
+// Exact ALE consistency: every wall and the core move at the same velocity V = (0, v) (tapping of the whole box
+// with an open top), so u ≡ V and hydrostatic p solve the problem exactly and are in the discrete space. The core
+// travels through the deforming mesh and several re-meshes; u must stay V to round-off and the force on the core
+// must stay its buoyancy.
+TEST(PoreFlow, UniformFlowCarryingACoreStaysExactThroughMeshMotionAndRemeshing) {
+  PoreFlowConfig config = three_cores(false);
+  config.cores = {regular_polygon(6, 2.0e-3, {0, 0}, 0.2)};
+  config.mesh_size = 1.5e-3;
+  config.remesh.max_travel = 1.5e-3;
+  const double v = 0.05, dt = 0.01;  // 0.5 mm per step, 6 mm over 12 steps
+  const Eigen::Vector2d velocity(0, v);
+  std::vector<RigidPose> poses{{{0.01, 0.006}, 0.3}};
+  PoreFlow flow(config, poses);
+  flow.set_state({std::vector<Eigen::Vector2d>(static_cast<std::size_t>(flow.space().p2_node_count()), velocity),
+                  std::vector<double>(static_cast<std::size_t>(flow.space().vertex_count()), 0.0)});
+  const WallVelocities walls{.floor = velocity, .left = velocity, .right = velocity};
+  const double buoyancy = kRho * kG * geometry::area(config.cores[0]);
+  double worst_u = 0, worst_force = 0;
+  for (int n = 1; n <= 12; ++n) {
+    poses[0].position.y() += v * dt;
+    const PoreFlowStep step = flow.advance(dt, poses, std::vector<Eigen::Vector2d>{velocity}, std::vector<double>{0.0}, walls);
+    for (const auto& u : flow.state().velocity) worst_u = std::max(worst_u, (u - velocity).norm() / v);
+    const Eigen::Vector2d f = step.forces[0].boundary_integral();
+    worst_force = std::max(worst_force, (f - Eigen::Vector2d(0, buoyancy)).norm() / buoyancy);
+  }
+  std::printf("uniform flow carrying a hexagon: 12 steps, %d re-meshes, max |u - V|/v = %.2e, max force error %.2e\n",
+              flow.remesh_count(), worst_u, worst_force);
+  EXPECT_GE(flow.remesh_count(), 3);
+  EXPECT_LT(worst_u, 1e-10);
+  EXPECT_LT(worst_force, 1e-6);
+}
+
 }  // namespace
 }  // namespace cosim::fluid

@@ -103,13 +103,16 @@ class PoreFlow {
 
   /// One step to t + dt with the cores at `poses` and moving with `velocities` (of the pose position, m/s) and
   /// `angular_velocities` (rad/s, CCW) at t + dt, the walls at `walls`. One entry per core in each span.
-  /// Throws std::invalid_argument on size mismatches or dt <= 0; std::runtime_error if Newton fails or a move
-  /// inverts even a fresh mesh (dt too large for the motion).
+  /// Throws std::invalid_argument on size mismatches, dt <= 0, or (with a lid) wall velocities with a net flow
+  /// into the closed box; std::runtime_error if Newton fails or a move inverts even a fresh mesh (dt too large
+  /// for the motion).
   PoreFlowStep advance(double dt, std::span<const RigidPose> poses, std::span<const Eigen::Vector2d> velocities,
                        std::span<const double> angular_velocities, const WallVelocities& walls = {});
 
   /// Hydrostatic or other initial state: the solver's steady solution for the current boundary data.
   StepReport solve_steady();
+  /// Replaces the flow state on the current mesh (initial condition or restart); the next step is BDF1.
+  void set_state(const FlowState& state);
 
   double time() const;
   int core_count() const;
