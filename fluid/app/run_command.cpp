@@ -27,6 +27,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cosim/fluid/pore_flow.hpp"
+#include "cosim/fluid/pore_flow_scenario.hpp"
 #include "cosim/output/logging.hpp"
 #include "cosim/output/progress.hpp"
 #include "cosim/output/run_file.hpp"
@@ -77,20 +78,7 @@ WallVelocities wall_velocities(const std::optional<scenario::Tapping>& tapping, 
 }
 
 PoreFlowConfig config_from(const scenario::Scenario& s) {
-  const scenario::Fluid& f = *s.fluid;
-  PoreFlowConfig c;
-  c.width = s.box.width;
-  c.height = s.box.height;
-  c.lid = s.box.lid || f.top == scenario::FluidTop::wall;
-  c.density = f.density;
-  c.viscosity = f.viscosity;
-  c.gravity = s.gravity;
-  c.mesh_size = f.mesh_size;
-  c.min_angle_deg = f.min_angle;
-  c.remesh.min_shape_quality = f.remesh_quality;
-  c.solver.linearization = f.scheme == scenario::FluidScheme::newton ? Linearization::Newton : Linearization::SemiImplicit;
-  c.solver.relative_tolerance = f.newton.tolerance;
-  c.solver.max_newton_iterations = f.newton.max_iterations;
+  PoreFlowConfig c = pore_flow_config(s);
   for (const auto& hole : s.holes) c.cores.push_back(hole.vertices);
   return c;
 }
@@ -184,12 +172,14 @@ int run(const RunArguments& args) {
 
   // 2. The pore space at t = 0.
   std::unique_ptr<PoreFlow> flow;
+  const auto mesh_start = Clock::now();
   try {
     flow = std::make_unique<PoreFlow>(config_from(s), poses_at(s, 0));
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "fluid: %s: holes: %s\n", args.scenario_file.c_str(), e.what());
     return kExitBadInput;
   }
+  const double initial_mesh_seconds = std::chrono::duration<double>(Clock::now() - mesh_start).count();
   const MeshQuality q0 = flow->mesh_quality();
   spdlog::info("pore space: {} holes, {} triangles, {} DOFs, min angle {:.1f}°, max aspect {:.2f}", s.holes.size(),
                q0.triangle_count, flow->space().dof_count(), q0.min_angle_deg, q0.max_aspect_ratio);
@@ -276,7 +266,8 @@ int run(const RunArguments& args) {
                    {"dofs", flow->space().dof_count()},
                    {"triangles", flow->space().triangle_count()},
                    {"seconds",
-                    {{"mesh_motion", seconds.mesh_motion},
+                    {{"initial_mesh", initial_mesh_seconds},  // CGAL mesh, mesh motion and solver set-up
+                     {"mesh_motion", seconds.mesh_motion},
                      {"remesh", seconds.remesh},
                      {"assemble", seconds.assemble},
                      {"factor", seconds.factor},

@@ -1,0 +1,31 @@
+// The scenario's box, gravity and fluid sections as a PoreFlowConfig (without cores: `fluid run` takes them from
+// `holes:`, `fluid serve` from the coupler's Setup). Header-only so that cosim::fluid needs no scenario library;
+// include it where a Scenario is at hand (the fluid app).
+#pragma once
+
+#include "cosim/fluid/pore_flow.hpp"
+#include "cosim/scenario/scenario.hpp"
+
+namespace cosim::fluid {
+
+/// Precondition: `s.fluid` is present (validated scenario).
+inline PoreFlowConfig pore_flow_config(const scenario::Scenario& s) {
+  const scenario::Fluid& f = *s.fluid;
+  PoreFlowConfig c;
+  c.width = s.box.width;
+  c.height = s.box.height;
+  c.lid = s.box.lid || f.top == scenario::FluidTop::wall;  // a lid closes the box for the fluid too
+  c.density = f.density;
+  c.viscosity = f.viscosity;
+  c.gravity = s.gravity;
+  c.mesh_size = f.mesh_size;
+  c.min_angle_deg = f.min_angle;
+  c.remesh.min_shape_quality = f.remesh_quality;
+  c.solver.linearization =
+      f.scheme == scenario::FluidScheme::newton ? Linearization::Newton : Linearization::SemiImplicit;
+  c.solver.relative_tolerance = f.newton.tolerance;
+  c.solver.max_newton_iterations = f.newton.max_iterations;
+  return c;
+}
+
+}  // namespace cosim::fluid
