@@ -48,7 +48,13 @@ void CellList::gather_above(std::int32_t i, std::vector<std::int32_t>& out) cons
       for (std::int32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
         if (sorted_[k] > i) out.push_back(sorted_[k]);
     }
-  std::sort(out.begin(), out.end());
+  // Insertion sort: a handful of candidates per particle.
+  for (std::size_t a = 1; a < out.size(); ++a) {
+    const std::int32_t v = out[a];
+    std::size_t b = a;
+    for (; b > 0 && out[b - 1] > v; --b) out[b] = out[b - 1];
+    out[b] = v;
+  }
 }
 
 }  // namespace cosim::dem

@@ -1,5 +1,6 @@
 #include "cosim/geometry/intersection.hpp"
 
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -15,6 +16,21 @@ namespace {
 struct TaggedVertex {
   Vec2 point;
   bool edge_on_second;  ///< the edge from this vertex to the next lies on the clipping outline
+};
+
+// The allocation-free working polygon of the hot path. Capacity: clipping a convex polygon by one line adds at
+// most one vertex, so an n-gon clipped by the m edges of another keeps at most n + m ≤ 2·kMaxVertices vertices.
+struct FixedBuffer {
+  std::array<TaggedVertex, 2 * kMaxVertices> vertex;
+  std::size_t count = 0;
+  std::size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  void clear() { count = 0; }
+  void push_back(const TaggedVertex& v) {
+    assert(count < vertex.size());
+    vertex[count++] = v;
+  }
+  const TaggedVertex& operator[](std::size_t i) const { return vertex[i]; }
 };
 
 template <class Buffer>
@@ -90,38 +106,57 @@ Overlap finish(const Buffer& clipped) {
   return result;
 }
 
+// Clips `a` by every edge line of `b`, starting with the edge of b that faces a most (the largest outward normal
+// component towards a's vertex mean): for the shallow overlaps of a DEM that first cut leaves a few vertices,
+// which makes the remaining passes cheap. The two buffers alternate; no copies between passes.
 template <class Buffer>
-Overlap overlap_with_buffers(std::span<const Vec2> a, std::span<const Vec2> b, Buffer& work, Buffer& spare) {
-  load(a, work);
+const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, Buffer& first, Buffer& second) {
+  load(a, first);
   const std::size_t m = b.size();
-  for (std::size_t j = 0; j < m && !work.empty(); ++j) {
+  Vec2 towards_a = Vec2::Zero();
+  for (const Vec2& v : a) towards_a += v;
+  towards_a /= static_cast<double>(a.size());
+  Vec2 mean_b = Vec2::Zero();
+  for (const Vec2& v : b) mean_b += v;
+  towards_a -= mean_b / static_cast<double>(m);
+  std::size_t start = 0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 d = b[j + 1 < m ? j + 1 : 0] - b[j];
+    if (const double facing = d.y() * towards_a.x() - d.x() * towards_a.y(); facing > best) {
+      best = facing;
+      start = j;
+    }
+  }
+  Buffer* in = &first;
+  Buffer* out = &second;
+  for (std::size_t k = 0; k < m && !in->empty(); ++k) {
+    const std::size_t j = (start + k) % m;
     const Vec2& p = b[j];
     const Vec2& q = b[j + 1 < m ? j + 1 : 0];
-    clip_left_of(work, p, q - p, spare);
-    std::swap(work, spare);
+    clip_left_of(*in, p, q - p, *out);
+    std::swap(in, out);
   }
-  return finish(work);
+  return *in;
 }
-
-using SmallBuffer = boost::container::static_vector<TaggedVertex, 2 * kMaxVertices>;
 
 }  // namespace
 
 Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b) {
   if (a.size() > kMaxVertices || b.size() > kMaxVertices)
     throw std::length_error("overlap_of: polygons with more than kMaxVertices vertices");
-  SmallBuffer work, spare;
-  return overlap_with_buffers(a, b, work, spare);
+  FixedBuffer first, second;
+  return finish(clip_by_polygon(a, b, first, second));
 }
 
 Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {
   if (polygon.size() > kMaxVertices)
     throw std::length_error("half_plane_overlap: polygon with more than kMaxVertices vertices");
-  SmallBuffer work, spare;
+  FixedBuffer work, clipped;
   load(polygon, work);
   // The inner side (x − p)·n ≤ 0 is the left of the direction perp(n): cross(perp(n), x − p) = −n·(x − p).
-  clip_left_of(work, point_on_line, perp(outward_normal), spare);
-  return finish(spare);
+  clip_left_of(work, point_on_line, perp(outward_normal), clipped);
+  return finish(clipped);
 }
 
 double overlap_area_rate(const Overlap& overlap, const RigidMotion& first, const RigidMotion& second) {
@@ -150,19 +185,11 @@ Polygon clip_half_plane(std::span<const Vec2> polygon, const Vec2& point_on_line
 }
 
 Polygon convex_intersection(std::span<const Vec2> a, std::span<const Vec2> b) {
-  std::vector<TaggedVertex> work, spare;
-  work.reserve(a.size() + b.size());
-  spare.reserve(a.size() + b.size());
-  load(a, work);
-  const std::size_t m = b.size();
-  for (std::size_t j = 0; j < m && !work.empty(); ++j) {
-    const Vec2& p = b[j];
-    const Vec2& q = b[j + 1 < m ? j + 1 : 0];
-    clip_left_of(work, p, q - p, spare);
-    std::swap(work, spare);
-  }
+  std::vector<TaggedVertex> first, second;
+  first.reserve(a.size() + b.size());
+  second.reserve(a.size() + b.size());
   Polygon out;
-  for (const TaggedVertex& v : work) out.push_back(v.point);
+  for (const TaggedVertex& v : clip_by_polygon(a, b, first, second)) out.push_back(v.point);
   if (out.size() < 3 || !(signed_area(out) > 0.0)) out.clear();
   return out;
 }
