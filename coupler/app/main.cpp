@@ -11,7 +11,6 @@ int main(int argc, char** argv) {
   CLI::App app{"coupler: coupled DEM-fluid runs of polygonal granular matter over ZeroMQ/Protobuf"};
   app.require_subcommand(1);
   std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off");
 
   cosim::coupler::RunCommand command;
   auto* run = app.add_subcommand("run", "run a scenario");
@@ -22,6 +21,7 @@ int main(int argc, char** argv) {
   run->add_flag("--json", command.json, "print a one-line JSON summary on stdout");
   run->add_option("--dem-endpoint", command.dem_endpoint, "connect to `dem serve E` started elsewhere");
   run->add_option("--fluid-endpoint", command.fluid_endpoint, "connect to `fluid serve E` started elsewhere");
+  run->add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off");
   CLI11_PARSE(app, argc, argv);
 
   try {

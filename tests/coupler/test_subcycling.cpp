@@ -1,8 +1,8 @@
 // What sub-cycling costs (issue #5): one fluid solve per k DEM steps, with the fluid load held or linearly
 // extrapolated in between. Measured with the drag-law fluid, whose coupled problem has the analytic solution
 // v(t) = v_inf (1 - exp(-t / tau)), tau = m / c, for a particle released from rest (real DEM, Gear BDF2).
-// Expected (docs/coupling.md): held loads lag on average (k + 1)/2 steps, so the error is proportional to
-// (k + 1) dt (first order in dt_f); extrapolated loads give an error of second order in dt_f.
+// Expected (docs/coupling.md): held loads lag on average (k + 1)/2 steps (first order in dt_f); extrapolated
+// loads give an error of second order in dt_f.
 #include "coupler_harness.hpp"
 
 #include "cosim/output/run_file.hpp"
@@ -23,8 +23,8 @@ double mass() { return kDensity * kSide * kSide; }
 double tau() { return mass() / kC; }  // 0.02 s
 double v_inf() { return -(mass() - kFluidDensity * kCoreRatio * kCoreRatio * kSide * kSide) * kG / kC; }
 
-/// |v(T) - v_exact(T)| / |v_inf| at T = end (default tau) for one coupled run.
-double relative_error(int every, const std::string& forces, double end = tau()) {
+/// v(T) at T = end (default tau) of one coupled run, m/s.
+double final_velocity(int every, const std::string& forces, double end = tau()) {
   TempFolder dir("subcycling-" + std::to_string(every) + forces);
   std::ostringstream s;
   s.precision(17);
@@ -38,38 +38,54 @@ double relative_error(int every, const std::string& forces, double end = tau()) 
   EXPECT_EQ(r.status.describe(), "exit status 0") << r.err;
   output::RunFileReader file(out);
   const auto last = file.frame(file.frame_count() - 1);
-  const double exact = v_inf() * (1.0 - std::exp(-last.time / tau()));
-  return std::abs(last.velocity[0].y() - exact) / std::abs(v_inf());
+  EXPECT_NEAR(last.time, end, 1e-9);
+  return last.velocity[0].y();
 }
+
+double exact_velocity(double t) { return v_inf() * (1.0 - std::exp(-t / tau())); }
 
 TEST(CouplerDragLaw, RealDemReachesTheTerminalVelocityToOnePartInAMillion) {
   // After 30 tau, exp(-30) = 1e-13 of the initial difference is left: the error is that of the fixed point.
-  EXPECT_LT(relative_error(1, "hold", 30 * tau()), 1e-6);
-  EXPECT_LT(relative_error(4, "extrapolate", 30 * tau()), 1e-6);
+  EXPECT_NEAR(final_velocity(1, "hold", 30 * tau()) / v_inf(), 1.0, 1e-6);
+  EXPECT_NEAR(final_velocity(4, "extrapolate", 30 * tau()) / v_inf(), 1.0, 1e-6);
 }
 
-TEST(CouplerSubcycling, HeldLoadsAreFirstOrderExtrapolatedSecondOrder) {
-  std::map<std::pair<int, std::string>, double> e;
+// Error model (docs/coupling.md). In the m-th DEM step (m = 1..k) of a fluid interval the load is wanted at
+// s = m dt after the last fluid solve. Held, its error is F' s: mean over m proportional to (k + 1)/2.
+// Extrapolated linearly from the last two solves, dt_f = k dt apart, it is F'' s (s + dt_f) / 2: mean over m
+// proportional to (k + 1)(5k + 1)/6. The run with k = 1 carries the same start-up error of the DEM (its initial
+// acceleration is evaluated before the first fluid load is known: an O(dt) error common to every k, see the
+// report in docs/coupling.md), so the cost of sub-cycling is measured as d(k) = |v_k(T) - v_1(T)| and must scale
+// as the model minus its k = 1 value, up to the next term of the model (of relative size ~ dt_f/tau).
+TEST(CouplerSubcycling, CostOfHoldingIsFirstOrderAndOfExtrapolatingSecondOrderInTheFluidStep) {
+  const std::vector<int> ks = {1, 2, 4, 8, 16};
+  std::map<std::pair<int, std::string>, double> v;
   for (const std::string forces : {"hold", "extrapolate"})
-    for (int k : {1, 2, 4, 8, 16}) e[{k, forces}] = relative_error(k, forces);
-  std::printf("  k   dt_f/tau   error(hold)   error(extrapolate)   (relative to v_inf, at t = tau)\n");
-  for (int k : {1, 2, 4, 8, 16})
-    std::printf("%3d   %8.4f   %11.3e   %18.3e\n", k, k * kDt / tau(), e[{k, "hold"}], e[{k, "extrapolate"}]);
+    for (int k : ks) v[{k, forces}] = final_velocity(k, forces);
+  const double exact = exact_velocity(tau());
+  std::printf("  k   dt_f/tau   |v-v_exact|/v_inf: hold   extrapolate   |v_k-v_1|/v_inf: hold   extrapolate\n");
+  for (int k : ks)
+    std::printf("%3d   %8.4f   %22.3e   %11.3e   %20.3e   %11.3e\n", k, k * kDt / tau(),
+                std::abs(v[{k, "hold"}] - exact) / std::abs(v_inf()),
+                std::abs(v[{k, "extrapolate"}] - exact) / std::abs(v_inf()),
+                std::abs(v[{k, "hold"}] - v[{1, "hold"}]) / std::abs(v_inf()),
+                std::abs(v[{k, "extrapolate"}] - v[{1, "extrapolate"}]) / std::abs(v_inf()));
 
-  // Held: error proportional to the mean lag (k + 1)/2 dt. Observed order against that lag, pairs k -> 2k,
-  // with k >= 2 so that the O(dt^2) error of the DEM itself is < 1 % of the coupling error; the next term in
-  // lag/tau (<= 4 % at k = 16) bounds the deviation from 1.
+  auto cost = [&](int k, const std::string& forces) { return std::abs(v[{k, forces}] - v[{1, forces}]); };
+  auto held_model = [](int k) { return (k + 1) / 2.0 - 1.0; };
+  auto extrapolated_model = [](int k) { return (k + 1) * (5.0 * k + 1) / 6.0 - 2.0; };
   for (int k : {2, 4, 8}) {
-    const double order = std::log(e[{2 * k, "hold"}] / e[{k, "hold"}]) / std::log((2.0 * k + 1) / (k + 1));
-    EXPECT_NEAR(order, 1.0, 0.1) << "hold, k = " << k << " -> " << 2 * k;
+    const double ratio = cost(2 * k, "hold") / cost(k, "hold");
+    EXPECT_NEAR(ratio / (held_model(2 * k) / held_model(k)), 1.0, 0.1) << "hold, k = " << k << " -> " << 2 * k;
   }
-  // Extrapolated: second order in dt_f, where the coupling error dominates (k >= 4).
-  for (int k : {4, 8}) {
-    const double order = std::log2(e[{2 * k, "extrapolate"}] / e[{k, "extrapolate"}]);
-    EXPECT_NEAR(order, 2.0, 0.25) << "extrapolate, k = " << k << " -> " << 2 * k;
+  // Pairs up to k = 8 (dt_f/tau <= 0.04): from 8 to 16 the next term of the model is already ~20 % (printed).
+  for (int k : {2, 4}) {
+    const double ratio = cost(2 * k, "extrapolate") / cost(k, "extrapolate");
+    EXPECT_NEAR(ratio / (extrapolated_model(2 * k) / extrapolated_model(k)), 1.0, 0.15)
+        << "extrapolate, k = " << k << " -> " << 2 * k;
   }
   for (int k : {2, 4, 8, 16}) {
-    const double extrapolated = e[{k, "extrapolate"}], held = e[{k, "hold"}];
+    const double extrapolated = cost(k, "extrapolate"), held = cost(k, "hold");
     EXPECT_LT(extrapolated, held) << "k = " << k;
   }
 }
