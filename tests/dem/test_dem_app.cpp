@@ -1,0 +1,111 @@
+// The `dem` executable end to end: exit codes, no output on bad input, the JSON summary, the run file, the
+// prepare → from round trip, and blow-up reporting.
+#include "cosim/output/run_file.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDem = std::string(COSIM_BINARY_DIR) + "/bin/dem";
+const fs::path kScenarios = fs::path(COSIM_SOURCE_DIR) / "scenarios";
+
+struct Result {
+  int exit_code;
+  std::string out;
+};
+
+Result run(const std::string& arguments, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt";
+  const std::string command = "cd '" + dir.string() + "' && '" + kDem + "' " + arguments + " > '" + out.string() + "' 2> '" +
+                              (dir / "stderr.txt").string() + "'";
+  const int status = std::system(command.c_str());
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cosim_dem_app_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(DemApp, MisspeltKeyFailsBeforeAnyOutputFile) {
+  const fs::path dir = fresh_dir("misspelt");
+  std::ofstream(dir / "bad.yaml") << "time: {end: 0.01}\nbox: {width: 0.03, height: 0.2}\n"
+                                     "material: {density: 5000, young: 1.0e6, frction: 0.3}\n"
+                                     "particles: {list: [{vertices: [[0,0],[0.01,0],[0.01,0.01],[0,0.01]], position: [0.01, 0.0]}]}\n"
+                                     "output: {file: out.h5}\n";
+  const Result r = run("run bad.yaml", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "out.h5"));
+  std::ifstream err(dir / "stderr.txt");
+  std::stringstream text;
+  text << err.rdbuf();
+  EXPECT_NE(text.str().find("frction"), std::string::npos) << text.str();
+}
+
+TEST(DemApp, DefaultScenarioShortRunWritesTheRunFileAndJson) {
+  const fs::path dir = fresh_dir("default");
+  const Result r = run("run '" + (kScenarios / "default.yaml").string() + "' --set time.end=0.02 --out run.h5 --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"steps", "simulated_time", "wall_seconds", "steps_per_second", "particle_steps_per_second",
+                          "contacts_per_second", "output", "final_com"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_NEAR(j["simulated_time"].get<double>(), 0.02, 1e-4);
+  const cosim::output::RunFileReader reader(dir / "run.h5");
+  EXPECT_EQ(reader.particle_count(), 60u);
+  EXPECT_GE(reader.frame_count(), 20u);  // one per ms, plus every step of the window [0.004, 0.012]
+  EXPECT_EQ(reader.series_int64("contacts").size(), reader.series_rows());
+  // An existing file is not replaced without --force.
+  const auto size = fs::file_size(dir / "run.h5");
+  EXPECT_EQ(run("run '" + (kScenarios / "default.yaml").string() + "' --set time.end=0.01 --out run.h5", dir).exit_code, 3);
+  EXPECT_EQ(fs::file_size(dir / "run.h5"), size);
+}
+
+TEST(DemApp, PreparedPackingIsTheInitialStateOfAFromRun) {
+  const fs::path dir = fresh_dir("roundtrip");
+  const Result prepared = run("prepare '" + (kScenarios / "prepared/prepare-small.yaml").string() +
+                                  "' --set particles.generate.count=12 --out packing.h5",
+                              dir);
+  ASSERT_EQ(prepared.exit_code, 0);
+  std::ofstream(dir / "from.yaml") << "time: {end: 0.001}\nbox: {width: 0.03, height: 0.2}\n"
+                                      "material: {density: 5000, young: 1.0e6, damping: 1.5, friction: 0.1}\n"
+                                      "particles: {from: packing.h5}\noutput: {file: from.h5}\n";
+  ASSERT_EQ(run("run from.yaml", dir).exit_code, 0);
+  const cosim::output::RunFileReader packing(dir / "packing.h5"), from(dir / "from.h5");
+  const auto last = packing.frame(packing.frame_count() - 1), first = from.frame(0);
+  ASSERT_EQ(first.position.size(), 12u);
+  for (std::size_t i = 0; i < 12; ++i) {
+    EXPECT_EQ(first.position[i], last.position[i]);
+    EXPECT_EQ(first.angle[i], last.angle[i]);
+  }
+}
+
+TEST(DemApp, BlowUpStopsWithStepParticleAndSuggestedDtAndKeepsTheFile) {
+  const fs::path dir = fresh_dir("blowup");
+  const Result r = run("run '" + (kScenarios / "default.yaml").string() + "' --set time.dt=2e-3 --out run.h5", dir);
+  EXPECT_EQ(r.exit_code, 4);
+  std::ifstream err(dir / "stderr.txt");
+  std::stringstream text;
+  text << err.rdbuf();
+  EXPECT_NE(text.str().find("blow-up at step"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("try time.dt <="), std::string::npos);
+  const cosim::output::RunFileReader reader(dir / "run.h5");
+  EXPECT_GE(reader.frame_count(), 1u);
+}
+
+}  // namespace
