@@ -9,6 +9,7 @@
 
 #include "cosim/fluid/field_evaluation.hpp"
 #include "cosim/fluid/pore_flow.hpp"
+#include "cosim/fluid/pore_flow_transfer.hpp"
 #include "test_domains.hpp"
 
 namespace cosim::fluid {
@@ -33,6 +34,31 @@ PoreFlowConfig three_cores(bool lid) {
   return c;
 }
 const std::vector<RigidPose> kPoses{{{0.006, 0.006}, 0.2}, {{0.014, 0.008}, -0.4}, {{0.010, 0.014}, 1.0}};
+
+TEST(TransferState, QuadraticVelocityAndLinearPressureAreExactBetweenMeshes) {
+  // P2 interpolation reproduces quadratics and P1 linears: the transfer between two different meshes of the same
+  // domain is exact for such fields (to round-off).
+  const Domain d = box_domain(1.0, 0.7, {regular_polygon(5, 0.15, {0.3, 0.35}, 0.2), regular_polygon(7, 0.12, {0.72, 0.4})});
+  for (std::size_t h = 0; h < d.holes.size(); ++h) EXPECT_EQ(d.hole_markers[h], kFirstHole + static_cast<int>(h));
+  const TaylorHoodSpace from(generate_mesh(d, {.max_edge = 0.08}));
+  const TaylorHoodSpace to(generate_mesh(d, {.max_edge = 0.03, .min_angle_deg = 30}));
+  auto u = [](const Eigen::Vector2d& x) {
+    return Eigen::Vector2d(1 + x.x() - 2 * x.y() + 3 * x.x() * x.y() - x.y() * x.y(), x.x() * x.x() - 0.5 * x.y());
+  };
+  auto p = [](const Eigen::Vector2d& x) { return 4 - x.x() + 2 * x.y(); };
+  FlowState state;
+  for (const auto& x : from.p2_nodes()) state.velocity.push_back(u(x));
+  for (int k = 0; k < from.vertex_count(); ++k) state.pressure.push_back(p(from.p2_nodes()[static_cast<std::size_t>(k)]));
+  const FlowState moved = transfer_state(from, state, to);
+  double worst_u = 0, worst_p = 0;
+  for (int k = 0; k < to.p2_node_count(); ++k) {
+    const auto& x = to.p2_nodes()[static_cast<std::size_t>(k)];
+    worst_u = std::max(worst_u, (moved.velocity[static_cast<std::size_t>(k)] - u(x)).norm());
+    if (k < to.vertex_count()) worst_p = std::max(worst_p, std::abs(moved.pressure[static_cast<std::size_t>(k)] - p(x)));
+  }
+  EXPECT_LT(worst_u, 1e-12);
+  EXPECT_LT(worst_p, 1e-12);
+}
 
 class Hydrostatics : public ::testing::TestWithParam<bool> {};
 
@@ -89,10 +115,10 @@ TEST(PoreFlow, RotatingCoreKeepsTheFluidAreaThroughRemeshing) {
     worst_quality = std::min(worst_quality, step.min_shape_quality);
     torque = step.forces[0].torque_boundary_integral();
     if (std::getenv("COSIM_VERBOSE"))
-      std::printf("dofs %d triangles %d | step %d: newton %d, remesh %d, motion %.4f remesh %.4f assemble %.4f factor %.4f solve %.4f total %.4f s\n",
+      std::printf("dofs %d triangles %d | step %d: newton %d, remesh %d, motion %.4f remesh %.4f assemble %.4f factor %.4f solve %.4f total %.4f s, torque %.5g\n",
                   flow.space().dof_count(), flow.space().triangle_count(), n, step.newton_iterations, static_cast<int>(step.remesh_reason), step.seconds.mesh_motion,
                   step.seconds.remesh, step.seconds.assemble, step.seconds.factor, step.seconds.solve,
-                  step.seconds.total);
+                  step.seconds.total, torque);
   }
   std::printf("rotating pentagon in PoreFlow: %d steps (one turn), %d re-meshes, worst relative area error %.2e, "
               "worst shape quality %.3f, final torque %.4g N·m/m\n",

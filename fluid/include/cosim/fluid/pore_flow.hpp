@@ -55,7 +55,9 @@ struct PoreFlowConfig {
   double mesh_size = 0;             ///< upper bound on every triangle edge, m (> 0)
   double min_angle_deg = 25;        ///< CGAL's angle bound
   RemeshCriteria remesh;            ///< when to re-mesh (fluid.remesh_quality → remesh.min_shape_quality)
-  ExtensionFrame extension = ExtensionFrame::Reference;
+  /// Current: the extension is refactorized on the moved mesh every step (a P1 Laplacian: a few % of the
+  /// Navier–Stokes factorization) and absorbs larger moves between re-meshes than Reference (tests/fluid_mesh).
+  ExtensionFrame extension = ExtensionFrame::Current;
   SolverOptions solver;             ///< Newton or semi-implicit, tolerances
   /// Core outlines in their body frames (already scaled by the core ratio), CCW; the pose of core i maps its
   /// body frame to the box frame (x = position + R(angle)·b).
