@@ -17,8 +17,8 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(Progress, LineFormatIsTheDocumentedOne) {
-  EXPECT_EQ(format_progress_line(0.123, 1.0, 21345.0, 42.0), "t = 0.123 s / 1 s (12.3 %)  21,345 steps/s  ETA 0:42");
-  EXPECT_EQ(format_progress_line(0.5, 2.0, 12.25, -1.0), "t = 0.500 s / 2 s (25.0 %)  12.2 steps/s  ETA --");
+  EXPECT_EQ(format_progress_line(0.123, 1.0, 21345.0, 42.0), "t = 0.123 s / 1.0 s (12.3 %)  21,345 steps/s  ETA 0:42");
+  EXPECT_EQ(format_progress_line(0.5, 2.5, 12.25, -1.0), "t = 0.500 s / 2.5 s (20.0 %)  12.2 steps/s  ETA --");
   EXPECT_EQ(format_rate(999.0), "999");
   EXPECT_EQ(format_rate(1234567.4), "1,234,567");
   EXPECT_EQ(format_rate(100000.0), "100,000");
@@ -70,8 +70,8 @@ TEST(Progress, PlainLinesAtMostEveryIntervalAndTheClockReadRarely) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 13);
   EXPECT_EQ(text.find('\r'), std::string::npos);  // plain lines only
   // First line after 10 s = 80,000 steps: 8,000 steps/s, and (1 - 0.08) / 0.08 * 10 s = 115 s to go.
-  EXPECT_THAT(text, HasSubstr("t = 0.080 s / 1 s (8.0 %)  8,000 steps/s  ETA 1:55\n"));
-  EXPECT_THAT(text, HasSubstr("t = 1.000 s / 1 s (100.0 %)"));
+  EXPECT_THAT(text, HasSubstr("t = 0.080 s / 1.0 s (8.0 %)  8,000 steps/s  ETA 1:55\n"));
+  EXPECT_THAT(text, HasSubstr("t = 1.000 s / 1.0 s (100.0 %)"));
 }
 
 TEST(Progress, OnATerminalOneLineIsRedrawnInPlace) {

@@ -42,9 +42,14 @@ std::string format_duration(double seconds) {
 
 std::string format_progress_line(double sim_time, double total_time, double steps_per_second, double eta_seconds) {
   const double percent = total_time > 0 ? 100.0 * sim_time / total_time : 100.0;
+  // The end time as the user wrote it, but always with a decimal point ("1.0", "0.25", "1e-05").
+  char total[32];
+  std::snprintf(total, sizeof total, "%g", total_time);
+  std::string total_text = total;
+  if (total_text.find_first_of(".e") == std::string::npos) total_text += ".0";
   char text[160];
-  std::snprintf(text, sizeof text, "t = %.3f s / %g s (%.1f %%)  %s steps/s  ETA %s", sim_time, total_time, percent,
-                format_rate(steps_per_second).c_str(), format_duration(eta_seconds).c_str());
+  std::snprintf(text, sizeof text, "t = %.3f s / %s s (%.1f %%)  %s steps/s  ETA %s", sim_time, total_text.c_str(),
+                percent, format_rate(steps_per_second).c_str(), format_duration(eta_seconds).c_str());
   return text;
 }
 
