@@ -16,11 +16,12 @@ std::uint64_t pair_key(std::int32_t first, std::int32_t second) {
   return (static_cast<std::uint64_t>(first) << 32) | static_cast<std::uint32_t>(second);
 }
 
-std::string describe(std::int64_t step, double t, std::int32_t particle, const std::string& what, double dt) {
+std::string describe(std::int64_t step, double t, std::int32_t particle, const std::string& what, double dt,
+                     double suggested) {
   std::ostringstream out;
   out << "DEM blow-up at step " << step << " (t = " << t << " s), particle " << particle << ": " << what
       << "; the time step dt = " << dt << " s is too large for these contacts (or the scenario is unphysical): "
-      << "try time.dt <= " << dt / 4 << " s";
+      << "try time.dt <= " << suggested << " s";
   return out.str();
 }
 
@@ -147,8 +148,8 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     if (overlap.empty()) return;
     if (overlap.area > kMaxOverlapFraction * std::min(area_[i], area_[j]))
       throw BlowUpError(describe(step_count_ + 1, time_ + dt_, j, "overlap with particle " + std::to_string(i) +
-                                 " exceeds a quarter of the particle area", dt_),
-                        step_count_ + 1, j, dt_ / 4);
+                                 " exceeds a quarter of the particle area", dt_, suggested_dt()),
+                        step_count_ + 1, j, suggested_dt());
     const ContactGeometry g = particle_contact_geometry(overlap, d);
     const Particle& pi = particles_[i];
     const Particle& pj = particles_[j];
@@ -196,8 +197,8 @@ void Simulation::add_wall_contacts(std::int32_t i, const WallVelocities& walls, 
     const geometry::Overlap overlap = geometry::half_plane_overlap(outline(i), plane.point, plane.normal);
     if (overlap.empty()) continue;
     if (overlap.area > kMaxOverlapFraction * area_[i])
-      throw BlowUpError(describe(step_count_ + 1, time_ + dt_, i, "overlap with a wall exceeds a quarter of the particle area", dt_),
-                        step_count_ + 1, i, dt_ / 4);
+      throw BlowUpError(describe(step_count_ + 1, time_ + dt_, i, "overlap with a wall exceeds a quarter of the particle area", dt_, suggested_dt()),
+                        step_count_ + 1, i, suggested_dt());
     const Vec2 normal = plane.normal;  // wall (first) → particle (second)
     const Vec2 tangent = geometry::perp(normal);
     const double chord = overlap.crossings.size() == 2 ? (overlap.crossings[1] - overlap.crossings[0]).norm() : 0.0;
@@ -269,14 +270,18 @@ void Simulation::check_state() const {
     const Particle& p = particles_[i];
     const auto index = static_cast<std::int32_t>(i);
     if (!p.position.allFinite() || !p.velocity.allFinite() || !std::isfinite(p.angle) || !std::isfinite(p.angular_velocity))
-      throw BlowUpError(describe(step_count_, time_, index, "non-finite position or velocity", dt_), step_count_, index, dt_ / 4);
+      throw BlowUpError(describe(step_count_, time_, index, "non-finite position or velocity", dt_, suggested_dt()), step_count_, index, suggested_dt());
     const double speed = p.velocity.norm() + std::abs(p.angular_velocity) * radius_[i];
     if (speed > velocity_limit_) {
       std::ostringstream what;
       what << "speed " << speed << " m/s exceeds the continuum sound speed sqrt(Y/rho) = " << velocity_limit_ << " m/s";
-      throw BlowUpError(describe(step_count_, time_, index, what.str(), dt_), step_count_, index, dt_ / 4);
+      throw BlowUpError(describe(step_count_, time_, index, what.str(), dt_, suggested_dt()), step_count_, index, suggested_dt());
     }
   }
+}
+
+double Simulation::suggested_dt() const {
+  return std::min(0.25 * dt_, stable_time_step(particles_, params_.material, 0.05));
 }
 
 double Simulation::kinetic_energy() const {

@@ -98,6 +98,8 @@ class Simulation {
   const ContactHistory* previous(std::uint64_t key);
   void apply(std::int32_t first, std::int32_t second, const ContactGeometry& g, const ContactLawResult& f);
   void check_state() const;
+  /// After a blow-up: min(dt/4, the stable-step bound with safety 0.05).
+  double suggested_dt() const;
   std::span<const Vec2> outline(std::int32_t i) const;
 
   Parameters params_;
