@@ -30,6 +30,9 @@ TEST(RunFile, EveryContractDatasetRoundTripsExactly) {
     RunFile run = RunFile::create(path, "dem", kScenario);
     run.write_particles(shapes);
     run.set_attribute("/particles", "dt", 1.0e-5, "s");
+    run.set_attribute("/particles", "seed", 42);                 // an int literal
+    run.set_attribute("/particles", "count", std::size_t{2});    // any integer: int64
+    run.set_attribute("/particles", "generator", "hexagons");    // a string literal
     AppendableDataset& contacts = run.add_series_column("contacts", ElementType::kInt64, {}, "1");
     AppendableDataset& wall_force = run.add_series_column("wall_force", ElementType::kFloat64, {4, 2}, "N/m");
     AppendableDataset& contact_count = run.add_frame_dataset("/frames/contact_count", ElementType::kInt64, {}, "1");
@@ -108,6 +111,9 @@ TEST(RunFile, EveryContractDatasetRoundTripsExactly) {
   EXPECT_EQ(back.inertia, shapes.inertia);
   EXPECT_EQ(reader.file().double_attribute("/particles", "dt"), 1.0e-5);
   EXPECT_EQ(reader.file().string_attribute("/particles", "dt_units"), "s");
+  EXPECT_EQ(reader.file().int64_attribute("/particles", "seed"), 42);
+  EXPECT_EQ(reader.file().int64_attribute("/particles", "count"), 2);
+  EXPECT_EQ(reader.file().string_attribute("/particles", "generator"), "hexagons");
 
   // Every numeric dataset carries its units.
   const std::vector<std::pair<std::string, std::string>> units{

@@ -8,6 +8,7 @@
 // flush() is called, and freed file space is never reused. Hence the bytes on disk between two flushes are the
 // state of the last flush plus raw data in space no flushed metadata refers to: a process killed by SIGKILL at any
 // moment leaves a file that h5dump and h5py open, holding everything written before the last completed flush().
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -140,6 +141,12 @@ class H5File {
   }
   void set_attribute(std::string_view object_path, std::string_view name, double value);
   void set_attribute(std::string_view object_path, std::string_view name, std::int64_t value);
+  // Any other integer (int, std::size_t, ...) is stored as int64 (without this, an int literal is ambiguous).
+  template <std::integral T>
+    requires(!std::same_as<T, std::int64_t> && !std::same_as<T, bool>)
+  void set_attribute(std::string_view object_path, std::string_view name, T value) {
+    set_attribute(object_path, name, static_cast<std::int64_t>(value));
+  }
   bool has_attribute(std::string_view object_path, std::string_view name) const;
   std::string string_attribute(std::string_view object_path, std::string_view name) const;
   double double_attribute(std::string_view object_path, std::string_view name) const;

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include <chrono>
+#include <concepts>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -126,6 +127,12 @@ class RunFile {
   void set_attribute(std::string_view group, std::string_view name, double value, std::string_view units = "");
   void set_attribute(std::string_view group, std::string_view name, std::int64_t value);
   void set_attribute(std::string_view group, std::string_view name, std::string_view value);
+  // Any other integer (int, std::size_t, ...) is stored as int64 (without this, an int literal is ambiguous).
+  template <std::integral T>
+    requires(!std::same_as<T, std::int64_t> && !std::same_as<T, bool>)
+  void set_attribute(std::string_view group, std::string_view name, T value) {
+    set_attribute(group, name, static_cast<std::int64_t>(value));
+  }
 
   // Extra columns /series/<name> (one row per append_series), e.g. ("contacts", kInt64, {}, "1") or
   // ("wall_force", kFloat64, {4, 2}, "N/m"). Register before the first append_series. The reference stays valid
