@@ -19,3 +19,8 @@ add_dependencies(test_coupler_system coupler drag_fluid fake_dem fake_dem_dies f
 cosim_add_test(NAME test_coupler_with_dem SOURCES test_dry_identity.cpp test_subcycling.cpp coupler_harness.cpp
   LIBS cosim::coupler cosim::output LABELS verification TIMEOUT 180)
 add_dependencies(test_coupler_with_dem coupler drag_fluid dem)
+
+# With the FEM fluid (fluid serve): static buoyancy of the cores.
+cosim_add_test(NAME test_coupler_with_fluid SOURCES test_buoyancy.cpp coupler_harness.cpp
+  LIBS cosim::coupler cosim::output LABELS verification TIMEOUT 120)
+add_dependencies(test_coupler_with_fluid coupler dem fluid)
