@@ -33,7 +33,8 @@ StepReply dem_reply(int n) {
   r.step = 1;
   r.time = 0.1 + 1e-5;
   r.states = states(n);
-  r.walls = {{Wall::bottom, {0.0, 0.1}}, {Wall::left, {}}, {Wall::right, {}}, {Wall::top, {}}};
+  const Eigen::Vector2d rest = Eigen::Vector2d::Zero();
+  r.walls = {{Wall::bottom, {0.0, 0.1}}, {Wall::left, rest}, {Wall::right, rest}, {Wall::top, rest}};
   return r;
 }
 
