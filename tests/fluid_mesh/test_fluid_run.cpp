@@ -50,6 +50,40 @@ TEST(FluidRun, HydrostaticHolesFeelTheirBuoyancyAndNoTorque) {
   }
 }
 
+TEST(FluidRun, SpinningHoleIsRemeshedAndTheStoredMeshesKeepTheFluidArea) {
+  // Hole 2 spins at 60 rad/s (3.4° per step); a demanding quality bound forces re-meshes. Every stored frame's
+  // mesh (its version's triangles at the frame's node positions) must cover |box| − Σ|hole| to 1e-10.
+  const fs::path out = fs::path(testing::TempDir()) / "fluid_run_spinning.h5";
+  fs::remove(out);
+  ASSERT_EQ(run_fluid("--out " + out.string() + " --force --set 'holes[2].angular_velocity=60' --set time.end=0.008 "
+                      "--set fluid.remesh_quality=0.45 --set fluid.scheme=semi-implicit"),
+            0);
+  const auto s = cosim::scenario::load_scenario(kScenario);
+  double exact = s.box.width * s.box.height;
+  for (const auto& h : s.holes) exact -= cosim::geometry::area(h.vertices);
+  const cosim::output::RunFileReader reader(out);
+  ASSERT_EQ(reader.frame_count(), 9u);
+  std::int64_t last_version = 0;
+  for (std::size_t f = 0; f < reader.frame_count(); ++f) {
+    const auto version = static_cast<std::int64_t>(reader.frame_row("/fluid/frame_mesh", f).at(0));
+    EXPECT_GE(version, last_version);
+    last_version = version;
+    const auto nodes = reader.ragged_frame("/fluid/nodes", f);
+    const auto triangles = reader.file().read_int64s("/fluid/mesh/triangles");
+    const auto offsets = reader.file().read_int64s("/fluid/mesh/triangles_offsets");
+    double area = 0;
+    for (std::int64_t t = offsets.at(static_cast<std::size_t>(version)); t < offsets.at(static_cast<std::size_t>(version) + 1); ++t) {
+      const auto* c = &triangles[static_cast<std::size_t>(6 * t)];
+      auto x = [&](int k) { return Eigen::Vector2d(nodes[static_cast<std::size_t>(2 * c[k])], nodes[static_cast<std::size_t>(2 * c[k] + 1)]); };
+      area += 0.5 * cosim::geometry::cross(x(1) - x(0), x(2) - x(0));
+    }
+    EXPECT_NEAR(area, exact, 1e-10 * exact) << "frame " << f;
+  }
+  std::printf("spinning hole: %lld re-meshes stored over %zu frames\n", static_cast<long long>(last_version),
+              reader.frame_count());
+  EXPECT_GE(last_version, 1);
+}
+
 TEST(FluidRun, HoleOutsideTheBoxIsBadInputAndWritesNothing) {
   const fs::path out = fs::path(testing::TempDir()) / "fluid_run_bad_hole.h5";
   fs::remove(out);
