@@ -113,3 +113,26 @@ TEST(CouplerFaults, ExistingOutputIsKeptWithoutForce) {
 
 }  // namespace
 }  // namespace cosim::coupler::testing
+
+namespace cosim::coupler::testing {
+namespace {
+
+TEST(CouplerEndpoints, ConnectsToASolverStartedElsewhere) {
+  TempFolder dir("external");
+  const auto scenario = dir.write("s.yaml", faulty_scenario("fake_dem", 5.0));
+  const std::string endpoint = "ipc://" + (dir.path() / "dem.sock").string();
+  auto dem = SolverProcess::spawn(binary("fake_dem"), {"serve", endpoint}, "dem",
+                                  {dir.path() / "dem.stdout", dir.path() / "dem.stderr"});
+  const auto out = dir.path() / "run.h5";
+  const auto r = run_coupler({"run", scenario.string(), "--out", out.string(), "--dem-endpoint", endpoint}, dir);
+  EXPECT_EQ(r.status.describe(), "exit status 0") << r.err;
+  EXPECT_NE(r.err.find("connecting to the solver serving at " + endpoint), std::string::npos) << r.err;
+  EXPECT_EQ(output::RunFileReader(out).frame_count(), 11u);
+  // The coupler's Shutdown ends the external solver normally.
+  const auto status = dem.wait_for(std::chrono::seconds(5));
+  ASSERT_TRUE(status);
+  EXPECT_TRUE(status->success()) << status->describe();
+}
+
+}  // namespace
+}  // namespace cosim::coupler::testing
