@@ -33,7 +33,7 @@ target_link_libraries(cosim_fluid
 # The `fluid` executable: a thin CLI11 dispatcher over sub-commands (bench here; run and serve are registered
 # by their owners in app/run_command.* and app/serve.*).
 add_executable(fluid app/main.cpp app/bench_command.cpp)
-target_link_libraries(fluid PRIVATE cosim::fluid CLI11::CLI11 nlohmann_json::nlohmann_json cosim::version cosim::options)
+target_link_libraries(fluid PRIVATE cosim::fluid cosim::output CLI11::CLI11 nlohmann_json::nlohmann_json cosim::version cosim::options)
 # Sub-command registrations by their owners (one line each): target_sources(fluid PRIVATE app/<file>.cpp)
 target_sources(fluid PRIVATE app/serve.cpp)  # `fluid serve` (coupler engineer)
 target_link_libraries(fluid PRIVATE cosim::wire cosim::scenario)

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cosim/fluid/benchmarks.hpp"
+#include "cosim/output/run_file.hpp"
 
 namespace cosim::fluid::app {
 
@@ -57,13 +58,76 @@ nlohmann::json to_json(const BenchmarkResult& r) {
   return j;
 }
 
+/// Writes the fields and per-hole forces of each observed frame to an HDF5 run file (docs/output.md "/fluid").
+class BenchRunWriter {
+ public:
+  explicit BenchRunWriter(const std::string& path, const std::string& bench)
+      : run_(output::RunFile::create(path, "fluid", "# fluid bench " + bench + "\n")) {}
+
+  void write(const NavierStokesSolver& solver, const std::vector<int>& hole_markers) {
+    const TaylorHoodSpace& space = solver.space();
+    if (mesh_version_ < 0) {
+      run_.enable_fluid(hole_markers.size());
+      std::vector<std::int64_t> triangles;
+      for (int t = 0; t < space.triangle_count(); ++t) {
+        for (int node : space.element_nodes(t)) triangles.push_back(node);
+      }
+      mesh_version_ = run_.write_fluid_mesh({space.p2_nodes(), triangles, 6, space.vertex_count()});
+    }
+    const FlowState state = solver.state();
+    std::vector<Eigen::Vector2d> force, force_pressure, force_viscous;
+    std::vector<double> torque;
+    for (int marker : hole_markers) {
+      const SurfaceForces f = solver.surface_forces(marker, hole_centroid(space, marker));
+      force.push_back(f.boundary_integral());
+      force_pressure.push_back(f.pressure);
+      force_viscous.push_back(f.viscous);
+      torque.push_back(f.torque_boundary_integral());
+    }
+    run_.append_fluid_frame({mesh_version_, space.p2_nodes(), state.velocity, state.pressure, force, force_pressure,
+                             force_viscous, torque});
+    run_.append_frame({solver.time(), frame_++, {}, {}, {}, {}});
+  }
+
+  void close() { run_.close(); }
+
+ private:
+  /// Centroid of the region enclosed by a hole's boundary edges (the polygon formula; the edges run clockwise
+  /// around a hole, which flips the sign of both the area and the first moments alike).
+  static Eigen::Vector2d hole_centroid(const TaylorHoodSpace& space, int marker) {
+    double area = 0;
+    Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+    for (const P2BoundaryEdge& e : space.boundary_edges()) {
+      if (e.marker != marker) continue;
+      const Eigen::Vector2d a = space.p2_nodes()[static_cast<std::size_t>(e.nodes[0])];
+      const Eigen::Vector2d b = space.p2_nodes()[static_cast<std::size_t>(e.nodes[1])];
+      const double cross = a.x() * b.y() - a.y() * b.x();
+      area += 0.5 * cross;
+      moment += cross * (a + b) / 6.0;
+    }
+    return area != 0 ? Eigen::Vector2d(moment / area) : Eigen::Vector2d::Zero();
+  }
+
+  output::RunFile run_;
+  std::int64_t mesh_version_ = -1;
+  std::int64_t frame_ = 0;
+};
+
 void run(const BenchArguments& args) {
   BenchmarkOptions options;
   options.level = args.level;
   options.linearization = args.linearization == "semi-implicit" ? Linearization::SemiImplicit : Linearization::Newton;
   options.end_time = args.end_time;
   options.time_step = args.time_step;
+  std::unique_ptr<BenchRunWriter> writer;
+  if (!args.out.empty()) {
+    writer = std::make_unique<BenchRunWriter>(args.out, args.name);
+    options.observer = [&writer](const NavierStokesSolver& solver, const std::vector<int>& holes) {
+      writer->write(solver, holes);
+    };
+  }
   const BenchmarkResult result = run_benchmark(args.name, options);
+  if (writer) writer->close();
   if (args.json) {
     std::printf("%s\n", to_json(result).dump().c_str());
   } else {

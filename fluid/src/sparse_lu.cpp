@@ -27,6 +27,9 @@ SparseLu::SparseLu(int size, std::vector<std::int64_t> col_start, std::vector<st
   // unsymmetric COLAMD strategy on the DFG and cavity matrices (docs/fluid.md, "Linear solver").
   control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
   control_[UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS;
+  // No iterative refinement in the solve: every system we solve is a Newton (or Oseen) correction whose
+  // residual is re-evaluated afterwards; refinement steps would double the solve cost for nothing.
+  control_[UMFPACK_IRSTEP] = 0;
 }
 
 SparseLu::~SparseLu() {

@@ -35,5 +35,25 @@ TEST(Dfg2d1, DragLiftPressureDropAtMost80kDofs) {
   EXPECT_LE(r.newton_iterations, 8);
 }
 
+TEST(Dfg2d3, ShortenedStartUpIsSecondOrderInTime) {
+  // CI stand-in for the unsteady DFG cases (the periodic 2D-2 run takes minutes: `fluid bench dfg-2d2`,
+  // docs/fluid.md). The 2D-3 start-up U(t) = 1.5 sin(πt/8) from rest to t = 0.4 on the level-0 mesh, with the
+  // semi-implicit BDF2 scheme at Δt = 0.02, 0.01, 0.005: the drag at t = 0.4 (residual form, with its discrete
+  // time-derivative terms) must converge at order 2 in Δt (Richardson ratio 4, accepted 1.8 ≤ order ≤ 2.2).
+  std::vector<double> cd;
+  for (double dt : {0.02, 0.01, 0.005}) {
+    BenchmarkOptions options;
+    options.level = 0;
+    options.end_time = 0.4;
+    options.time_step = dt;
+    options.linearization = Linearization::SemiImplicit;
+    cd.push_back(quantity(run_dfg_2d3(options), "cd_max").value);  // the drag rises monotonically: max = at t = 0.4
+  }
+  const double order = std::log2((cd[0] - cd[1]) / (cd[1] - cd[2]));
+  std::printf("  c_D(0.4) = %.8f, %.8f, %.8f; order %.3f\n", cd[0], cd[1], cd[2], order);
+  EXPECT_GE(order, 1.8);
+  EXPECT_LE(order, 2.2);
+}
+
 }  // namespace
 }  // namespace cosim::fluid

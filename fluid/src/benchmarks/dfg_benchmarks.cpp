@@ -162,17 +162,19 @@ UnsteadyRun run_unsteady(DfgSetup& dfg, BenchmarkResult& result, const Benchmark
 
 }  // namespace
 
-// 2D-2: U = 1.5 (Ū = 1, Re = 100). From rest, BDF2 with Δt = 0.005 (default) to t = 12 s; the statistics use the
-// last complete lift period: max c_D, max c_L (parabolic refinement) and St = D/(Ū·period) from successive c_L
-// maxima. The shedding needs about 6–8 s to become periodic from a symmetric start.
+// 2D-2: U = 1.5 (Ū = 1, Re = 100). From rest: a spin-up with 4Δt up to t_end − 4 s, then Δt (default 0.005) up
+// to t_end (default 8 s); the variable-step BDF2 formula takes the change of step. The statistics use the last
+// complete lift period: max c_D, max c_L (parabolic refinement) and St = D/(Ū·period) from successive c_L maxima.
 BenchmarkResult run_dfg_2d2(const BenchmarkOptions& options) {
   const int level = bench_support::level_or(options, 0, 0, 3, "dfg-2d2");
   const auto start = Clock::now();
   DfgSetup dfg = make_dfg(level, [](double) { return 1.5; }, options.linearization);
   BenchmarkResult result = bench_support::make_result("dfg-2d2", level);
   result.seconds.mesh = dfg.mesh_seconds;
-  const double end_time = options.end_time > 0 ? options.end_time : 12.0;
+  const double end_time = options.end_time > 0 ? options.end_time : 8.0;
   const double dt = options.time_step > 0 ? options.time_step : 0.005;
+  const double spin_up_end = std::max(0.0, end_time - 4.0);
+  if (spin_up_end > 0) run_unsteady(dfg, result, options, spin_up_end, 4 * dt);
   const UnsteadyRun run = run_unsteady(dfg, result, options, end_time, dt);
   // Local maxima of c_L.
   std::vector<Peak> lift_peaks;
