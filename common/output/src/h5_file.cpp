@@ -66,8 +66,8 @@ H5File H5File::create(const std::filesystem::path& path, OverwritePolicy policy)
     throw OutputError(path.string() + ": cannot create file: folder " + parent.string() + " does not exist");
   }
   QuietHdf5Errors quiet;
-  // File creation: free space is never reused, so no later allocation can overwrite bytes that the flushed
-  // metadata on disk still refers to.
+  // File creation: the AGGR strategy has no free-space managers, so space freed after a flush is not handed out
+  // again to overwrite bytes that the flushed metadata on disk still refers to.
   detail::Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_file_space_strategy(fcpl.get(), H5F_FSPACE_STRATEGY_AGGR, 0, 1);
   // File access: the 1.8 formats (checksummed object headers, v2 superblock without the status flags that a killed

@@ -5,9 +5,12 @@
 // Paths are absolute HDF5 paths ("/fluid/force"); groups on the way are created on demand.
 // Crash safety (see docs/output.md): files are written with the v2 superblock (no "open for write" flag that a
 // killed writer would leave set), metadata-cache evictions are disabled so the library writes metadata only when
-// flush() is called, and freed file space is never reused. Hence the bytes on disk between two flushes are the
-// state of the last flush plus raw data in space no flushed metadata refers to: a process killed by SIGKILL at any
-// moment leaves a file that h5dump and h5py open, holding everything written before the last completed flush().
+// flush() is called, and no free-space manager hands freed space out again. Hence the bytes on disk between two
+// flushes are the state of the last flush plus raw data in space no flushed metadata refers to: a process killed by
+// SIGKILL between flushes leaves a file that h5dump and h5py open, holding everything written before the last
+// completed flush(). A flush itself is not atomic (HDF5 promises nothing there): a kill inside one leaves some
+// objects at the new state and some at the old; in the random-kill tests such files always opened, and RunFile's
+// committed counts tell readers which rows are complete.
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
