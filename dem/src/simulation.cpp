@@ -61,6 +61,8 @@ Simulation::Simulation(std::vector<Particle> particles, Parameters params)
     offset_.push_back(offset_.back() + static_cast<std::int32_t>(p.body.size()));
   }
   world_.resize(static_cast<std::size_t>(offset_.back()));
+  box_lo_.resize(n);
+  box_hi_.resize(n);
   position_.resize(n);
   velocity_.resize(n);
   angle_.resize(n);
@@ -104,7 +106,15 @@ void Simulation::update_world_outlines() {
     const double c = std::cos(angle_[i]), s = std::sin(angle_[i]);
     const Vec2 x = position_[i];
     Vec2* out = world_.data() + offset_[i];
-    for (const Vec2& v : particles_[i].body) *out++ = Vec2(x.x() + c * v.x() - s * v.y(), x.y() + s * v.x() + c * v.y());
+    Vec2 lo = Vec2::Constant(kInfinity), hi = Vec2::Constant(-kInfinity);
+    for (const Vec2& v : particles_[i].body) {
+      *out = Vec2(x.x() + c * v.x() - s * v.y(), x.y() + s * v.x() + c * v.y());
+      lo = lo.cwiseMin(*out);
+      hi = hi.cwiseMax(*out);
+      ++out;
+    }
+    box_lo_[i] = lo;
+    box_hi_[i] = hi;
   }
 }
 
@@ -144,6 +154,7 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     const Vec2 d = position_[j] - xi;
     const double reach = ri + radius_[j];
     if (d.squaredNorm() >= reach * reach) return;
+    if ((box_lo_[i].array() > box_hi_[j].array()).any() || (box_lo_[j].array() > box_hi_[i].array()).any()) return;
     const geometry::Overlap overlap = geometry::overlap_of(outline(i), outline(j));
     if (overlap.empty()) return;
     if (overlap.area > kMaxOverlapFraction * std::min(area_[i], area_[j]))

@@ -120,6 +120,7 @@ class Simulation {
   std::vector<double> angle_, angular_velocity_;
   std::vector<Vec2> world_;             ///< world outlines, particle i owns [offset_[i], offset_[i+1])
   std::vector<std::int32_t> offset_;
+  std::vector<Vec2> box_lo_, box_hi_;   ///< axis-aligned bounding boxes of the world outlines
   std::vector<Vec2> force_;
   std::vector<double> torque_;
   std::vector<Vec2> external_force_;
