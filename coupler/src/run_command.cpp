@@ -102,6 +102,8 @@ int run(const RunCommand& command) {
     run->start();
     output::ProgressReporter progress(dem ? run->dem_setup().end_time : scenario.time.end);
     while (!run->finished()) {
+      // Also checked while waiting for a solver; here it is seen even when every reply arrives at once.
+      if (const auto signal = stop.pending()) throw StopRequested(*signal);
       run->advance();
       progress.update(run->time(), static_cast<std::int64_t>(run->step()));
     }
