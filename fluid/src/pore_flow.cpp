@@ -45,6 +45,10 @@ struct PoreFlow::Impl {
   std::unique_ptr<NavierStokesSolver> solver;
   int remesh_count = 0;
   int mesh_version = 0;
+  // The P2 node positions at t_{n−1} and the step t_{n−1} → t_n, for the BDF2 mesh velocity. Empty after
+  // construction, a re-mesh or set_state: the solver's next step is BDF1 then, and so is w.
+  std::vector<Eigen::Vector2d> p2_previous;
+  double dt_previous = 0;
 
   std::vector<int> core_markers() const {
     std::vector<int> markers;
@@ -106,6 +110,7 @@ struct PoreFlow::Impl {
     FlowState state = transfer_state(old_solver->space(), old_state, solver->space());
     state.velocity = project_divergence_free(solver->space(), state.velocity, boundary_conditions, t);
     solver->set_state(state);
+    p2_previous.clear();
     ++remesh_count;
     ++mesh_version;
   }
@@ -182,7 +187,10 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
   step.min_shape_quality = min_shape_quality(m.solver->space().mesh(), moved);
   const std::vector<Eigen::Vector2d> p2_before = m.solver->space().p2_nodes();
   const std::vector<Eigen::Vector2d> p2_after = m.solver->space().p2_nodes_for_vertices(moved);
-  const MeshVelocity w = mesh_velocity(p2_before, p2_after, dt);
+  // w with the solver's time derivative: BDF1 on its first step (no history), BDF2 after.
+  const MeshVelocity w = m.p2_previous.empty()
+                             ? mesh_velocity(p2_before, p2_after, dt)
+                             : mesh_velocity_bdf2(m.p2_previous, p2_before, p2_after, m.dt_previous, dt);
   m.solver->set_mesh_nodes(p2_after);
   m.motion->accept(moved, poses);
   m.poses.assign(poses.begin(), poses.end());
@@ -191,6 +199,8 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
   // 3. The Navier–Stokes step on the moved mesh, boundary data of t_{n+1}.
   m.set_boundary_data(poses, velocities, angular_velocities, walls);
   const StepReport report = m.solver->advance(dt, &w);
+  m.p2_previous = p2_before;
+  m.dt_previous = dt;
   step.newton_iterations = report.newton_iterations;
   step.converged = report.converged;
   step.seconds.assemble = report.seconds.assemble;
@@ -207,7 +217,10 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
 }
 
 StepReport PoreFlow::solve_steady() { return impl_->solver->solve_steady(); }
-void PoreFlow::set_state(const FlowState& state) { impl_->solver->set_state(state); }
+void PoreFlow::set_state(const FlowState& state) {
+  impl_->solver->set_state(state);
+  impl_->p2_previous.clear();
+}
 
 double PoreFlow::time() const { return impl_->solver->time(); }
 int PoreFlow::core_count() const { return static_cast<int>(impl_->config.cores.size()); }

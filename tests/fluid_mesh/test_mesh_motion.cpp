@@ -127,6 +127,29 @@ TEST(MeshMotion, MeshVelocityOfARotatingBoundaryIsTheChordVelocity) {
   }
 }
 
+TEST(MeshMotion, Bdf2MeshVelocityOfARotatingNodeIsSecondOrder) {
+  // x(t) = r (cos ωt, sin ωt): the BDF2 derivative at t_{n+1} errs by dt²·|x‴|/3 = dt² ω³ r / 3 (leading order),
+  // the BDF1 (chord) one by dt·|x''|/2 = dt ω² r / 2.
+  const double r = 0.003, omega = 5.0;
+  auto x = [&](double t) { return Eigen::Vector2d(r * std::cos(omega * t), r * std::sin(omega * t)); };
+  auto v = [&](double t) { return Eigen::Vector2d(-r * omega * std::sin(omega * t), r * omega * std::cos(omega * t)); };
+  for (const double dt : {1e-2, 5e-3, 2.5e-3}) {
+    const double t = 0.3;
+    const std::vector<Eigen::Vector2d> previous{x(t - 2 * dt)}, before{x(t - dt)}, after{x(t)};
+    const double e2 = (mesh_velocity_bdf2(previous, before, after, dt, dt)[0] - v(t)).norm();
+    const double e1 = (mesh_velocity(before, after, dt)[0] - v(t)).norm();
+    EXPECT_NEAR(e2, dt * dt * std::pow(omega, 3) * r / 3, 0.1 * dt * dt * std::pow(omega, 3) * r / 3) << dt;
+    EXPECT_NEAR(e1, dt * omega * omega * r / 2, 0.1 * dt * omega * omega * r / 2) << dt;
+  }
+  // Variable step: exact for a quadratic path x = a + b t + c t².
+  auto q = [](double t) { return Eigen::Vector2d(1 + 2 * t + 3 * t * t, -t * t); };
+  const double t0 = 0.1, h1 = 0.02, h2 = 0.035;
+  const std::vector<Eigen::Vector2d> q0{q(t0)}, q1{q(t0 + h1)}, q2{q(t0 + h1 + h2)};
+  const auto w = mesh_velocity_bdf2(q0, q1, q2, h1, h2);
+  const double t = t0 + h1 + h2;
+  EXPECT_LT((w[0] - Eigen::Vector2d(2 + 6 * t, -2 * t)).norm(), 1e-12);
+}
+
 TEST(MeshMotion, RotatingCoreKeepsTheFluidAreaOverTwoTurns) {
   const MovingCores setup = one_pentagon();
   const int steps = 720;  // 1° per step

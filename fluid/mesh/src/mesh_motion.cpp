@@ -192,4 +192,18 @@ std::vector<Eigen::Vector2d> mesh_velocity(std::span<const Eigen::Vector2d> befo
   return w;
 }
 
+std::vector<Eigen::Vector2d> mesh_velocity_bdf2(std::span<const Eigen::Vector2d> previous,
+                                                std::span<const Eigen::Vector2d> before,
+                                                std::span<const Eigen::Vector2d> after, double dt_previous,
+                                                double dt) {
+  if (previous.size() != after.size() || before.size() != after.size())
+    throw std::invalid_argument("mesh_velocity_bdf2: size mismatch");
+  if (!(dt > 0) || !(dt_previous > 0)) throw std::invalid_argument("mesh_velocity_bdf2: time steps must be > 0");
+  const double r = dt / dt_previous;
+  const double a0 = (1 + 2 * r) / (1 + r), a1 = -(1 + r), a2 = r * r / (1 + r);  // eq. (5) for r = 1
+  std::vector<Eigen::Vector2d> w(after.size());
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = (a0 * after[i] + a1 * before[i] + a2 * previous[i]) / dt;
+  return w;
+}
+
 }  // namespace cosim::fluid

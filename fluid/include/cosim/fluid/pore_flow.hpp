@@ -8,7 +8,8 @@
 //
 // One step t_n → t_{n+1} = t_n + dt (`advance`):
 //   1. mesh motion: hole nodes placed rigidly at the new poses, interior nodes by the stiffened-Laplace
-//      extension (MeshMotion); mesh velocity w = (x_{n+1} − x_n)/dt at every P2 node;
+//      extension (MeshMotion); mesh velocity w at every P2 node, the time derivative of the node positions by
+//      the solver's own scheme (BDF1 on the first step after construction or a re-mesh, BDF2 after);
 //   2. if the moved mesh would be poor (RemeshCriteria: shape quality, inversion, core travel), the pore space at
 //      t_n is re-meshed with CGAL, u_n and p_n are interpolated onto it (point location + P2/P1 interpolation),
 //      u_n is projected back onto the discretely divergence-free fields with the boundary values of t_n, and the

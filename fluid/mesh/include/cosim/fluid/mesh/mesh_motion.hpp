@@ -72,8 +72,17 @@ class MeshMotion {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Mesh velocity (m/s) of a move from `before` to `after` in `dt` (s): w = (x_after − x_before)/dt.
+/// Mesh velocity (m/s) of a move from `before` to `after` in `dt` (s): w = (x_after − x_before)/dt, the BDF1
+/// derivative of the node positions (first order: for a rotating node it is the chord velocity).
 std::vector<Eigen::Vector2d> mesh_velocity(std::span<const Eigen::Vector2d> before,
                                            std::span<const Eigen::Vector2d> after, double dt);
+
+/// The BDF2 derivative of the node positions at t_{n+1}, matching the solver's variable-step BDF2 (eq. 5 for
+/// r = 1): w = (a0 x_{n+1} + a1 x_n + a2 x_{n−1}) / dt with r = dt/dt_previous, a0 = (1+2r)/(1+r),
+/// a1 = −(1+r), a2 = r²/(1+r). Second order: error ≈ dt²·|x‴|/3 for r = 1.
+std::vector<Eigen::Vector2d> mesh_velocity_bdf2(std::span<const Eigen::Vector2d> previous,
+                                                std::span<const Eigen::Vector2d> before,
+                                                std::span<const Eigen::Vector2d> after, double dt_previous,
+                                                double dt);
 
 }  // namespace cosim::fluid
