@@ -111,12 +111,6 @@ TEST(CouplerFaults, ExistingOutputIsKeptWithoutForce) {
   EXPECT_EQ(output::RunFileReader(out).frame_count(), 11u);
 }
 
-}  // namespace
-}  // namespace cosim::coupler::testing
-
-namespace cosim::coupler::testing {
-namespace {
-
 TEST(CouplerEndpoints, ConnectsToASolverStartedElsewhere) {
   TempFolder dir("external");
   const auto scenario = dir.write("s.yaml", faulty_scenario("fake_dem", 5.0));
