@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <unistd.h>
 
 namespace cosim::coupler {
@@ -28,6 +29,17 @@ std::string private_endpoint(const std::string& role) {
                      ("cosim-" + std::to_string(::getpid()) + "-" + role)).string();
 }
 
+/// Where the coupler connects for a solver that binds `bound`: a tcp wildcard host is reached on loopback;
+/// inproc:// cannot reach another process.
+std::string connect_uri(const scenario::Endpoint& bound, const std::string& role) {
+  if (bound.transport == scenario::EndpointTransport::inproc)
+    throw std::invalid_argument("coupling." + role + "_endpoint: " + bound.uri +
+                                ": inproc:// endpoints cannot reach a solver process; use ipc:// or tcp://");
+  if (bound.transport == scenario::EndpointTransport::tcp && (bound.address == "*" || bound.address == "0.0.0.0"))
+    return "tcp://127.0.0.1:" + std::to_string(bound.port);
+  return bound.uri;
+}
+
 /// Starts (or connects to) one solver.
 std::unique_ptr<SolverLink> open_solver(const std::string& role, const std::optional<std::string>& external_endpoint,
                                         const std::optional<scenario::Endpoint>& scenario_endpoint,
@@ -39,13 +51,14 @@ std::unique_ptr<SolverLink> open_solver(const std::string& role, const std::opti
     return std::make_unique<SolverLink>(role, *external_endpoint, std::nullopt, timeout, &stop);
   }
   const std::string endpoint = scenario_endpoint ? scenario_endpoint->uri : private_endpoint(role);
+  const std::string connect_to = scenario_endpoint ? connect_uri(*scenario_endpoint, role) : endpoint;
   const std::filesystem::path program = executable ? std::filesystem::path(*executable) : sibling_executable(default_name);
   // The solver's idle timeout must outlast the longest wait on the other solver: use 10 coupler timeouts.
   const std::vector<std::string> args = {"serve", endpoint, "--parent-pid", std::to_string(::getpid()),
                                          "--idle-timeout", std::to_string(10.0 * coupling.timeout)};
   auto process = SolverProcess::spawn(program, args, role);
   spdlog::info("{}: started {} (pid {}) serving at {}", role, program.string(), process.pid(), endpoint);
-  return std::make_unique<SolverLink>(role, endpoint, std::move(process), timeout, &stop);
+  return std::make_unique<SolverLink>(role, connect_to, std::move(process), timeout, &stop);
 }
 
 std::string default_fluid_program(const scenario::Scenario& s) {
@@ -67,6 +80,9 @@ int run(const RunCommand& command) {
   scenario::Scenario scenario;
   try {
     scenario = scenario::load_scenario(command.scenario_file, command.overrides);
+    // Endpoints that cannot work are bad input too: found before any file or process is created.
+    if (scenario.coupling.dem_endpoint) connect_uri(*scenario.coupling.dem_endpoint, "dem");
+    if (scenario.coupling.fluid_endpoint) connect_uri(*scenario.coupling.fluid_endpoint, "fluid");
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
