@@ -161,7 +161,8 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
     const double outflow = -walls.floor.y() * w + walls.lid.y() * w - walls.left.x() * h + walls.right.x() * h;
     const double scale = (walls.floor.norm() + walls.lid.norm()) * w + (walls.left.norm() + walls.right.norm()) * h;
     if (std::abs(outflow) > 1e-12 * scale)
-      throw std::invalid_argument("PoreFlow::advance: the wall velocities push a net flow of " + std::to_string(outflow) +
+      throw std::invalid_argument("PoreFlow::advance: the wall velocities give a net inflow of " +
+                                  std::to_string(-outflow) +
                                   " m²/s into a closed box (lid): tap all walls together, or open the top");
   }
   PoreFlowStep step;

@@ -91,6 +91,14 @@ TEST(FluidRun, HoleOutsideTheBoxIsBadInputAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(FluidRun, TappingOnlyTheFloorOfAClosedBoxIsBadInput) {
+  // Incompressible fluid in a closed box cannot take the floor's inflow: no solution exists.
+  const fs::path out = fs::path(testing::TempDir()) / "fluid_run_closed_tap.h5";
+  fs::remove(out);
+  EXPECT_EQ(run_fluid("--out " + out.string() + " --set fluid.top=wall --set 'tapping={amplitude: 0.1}'"), 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(FluidRun, InvalidTimeStepIsBadInput) {
   const fs::path out = fs::path(testing::TempDir()) / "fluid_run_bad_dt.h5";
   fs::remove(out);
