@@ -278,5 +278,20 @@ TEST(ScenarioLoad, LoadReadsAFile) {
   EXPECT_EQ(s.output.file, std::filesystem::path("minimal.h5"));
 }
 
+TEST(ScenarioLoad, AFluidOnlyScenarioWithHolesNeedsNoParticles) {
+  const std::string text =
+      "time: {end: 0.1, dt: 1.0e-3}\nbox: {width: 0.02, height: 0.02}\nmaterial: {density: 1, young: 1}\n"
+      "holes:\n  - {vertices: [[0, 0], [0.001, 0], [0, 0.001]], position: [0.01, 0.01]}\n";
+  const Scenario s = parse_scenario(text, "fluid-only.yaml", {});
+  ASSERT_TRUE(std::holds_alternative<ParticleList>(s.particles));
+  EXPECT_TRUE(std::get<ParticleList>(s.particles).empty());
+  EXPECT_EQ(s.holes.size(), 1u);
+  expect_reparses_identically(s);
+  // Without holes, particles stay required.
+  EXPECT_THROW(parse_scenario("time: {end: 0.1}\nbox: {width: 1, height: 1}\nmaterial: {density: 1, young: 1}\n",
+                              "dry.yaml", {}),
+               ScenarioError);
+}
+
 }  // namespace
 }  // namespace cosim::scenario

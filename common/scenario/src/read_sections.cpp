@@ -220,7 +220,12 @@ Scenario read_scenario(const Value& root, const ReadContext& context) {
   if (const auto gravity = map.find("gravity")) scenario.gravity = gravity->vector2();
   scenario.material = read_material(map.required("material"));
   if (const auto tapping = map.find("tapping")) scenario.tapping = read_tapping(*tapping);
-  scenario.particles = read_particles(map.required("particles"), context);
+  // A fluid-only scenario (`fluid run`) lists rigid holes and may omit the particles: they are then an empty list.
+  if (map.has("particles") || !map.has("holes")) {
+    scenario.particles = read_particles(map.required("particles"), context);
+  } else {
+    scenario.particles = ParticleList{};
+  }
   const auto output = map.find("output");
   scenario.output = read_output(output ? &*output : nullptr, context);
   if (const auto fluid = map.find("fluid")) scenario.fluid = read_fluid(*fluid);

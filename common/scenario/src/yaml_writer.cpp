@@ -152,7 +152,8 @@ std::string to_yaml(const Scenario& scenario) {
     out << YAML::EndMap;
   }
 
-  write_particles(out, scenario.particles);
+  const auto* list = std::get_if<ParticleList>(&scenario.particles);
+  if (!(list && list->empty())) write_particles(out, scenario.particles);  // empty only beside holes
 
   const Output& output = scenario.output;
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
