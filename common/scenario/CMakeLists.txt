@@ -7,6 +7,7 @@ add_library(cosim_scenario
   src/polygon_check.cpp
   src/read_particles.cpp
   src/read_sections.cpp
+  src/tapping_pulse.cpp
   src/yaml_value.cpp
   src/yaml_writer.cpp)
 add_library(cosim::scenario ALIAS cosim_scenario)

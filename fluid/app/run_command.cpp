@@ -18,7 +18,6 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,6 +32,7 @@
 #include "cosim/output/run_file.hpp"
 #include "cosim/output/summary.hpp"
 #include "cosim/scenario/loader.hpp"
+#include "cosim/scenario/tapping_pulse.hpp"
 
 namespace cosim::fluid::app {
 namespace {
@@ -54,24 +54,10 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The tapping pulse's wall velocity in +y at time t (paper Sec. 6): amplitude·sin(π τ/duration) (half-sine) or
-/// amplitude (rectangle) for τ = time since the current pulse's start < duration, else 0. The same law as the
-/// DEM's `pulse_velocity` (dem/src/walls.cpp), so coupled and fluid-only runs tap alike.
-double pulse_velocity(const scenario::Tapping& tapping, double t) {
-  const double since_start = t - tapping.start;
-  if (since_start < 0) return 0;
-  const double k = std::floor(since_start / tapping.period);
-  if (tapping.count && k >= static_cast<double>(*tapping.count)) return 0;
-  const double tau = since_start - k * tapping.period;
-  if (tau >= tapping.duration) return 0;
-  return tapping.shape == scenario::PulseShape::half_sine ? tapping.amplitude * std::sin(std::numbers::pi * tau / tapping.duration)
-                                                          : tapping.amplitude;
-}
-
 WallVelocities wall_velocities(const std::optional<scenario::Tapping>& tapping, double t) {
   WallVelocities v;
   if (!tapping) return v;
-  const Eigen::Vector2d up(0, pulse_velocity(*tapping, t));
+  const Eigen::Vector2d up(0, scenario::pulse_velocity(*tapping, t));
   v.floor = up;
   if (tapping->walls == scenario::TappingWalls::all) v.left = v.right = v.lid = up;
   return v;

@@ -7,6 +7,7 @@ cosim_add_test(NAME test_scenario
     test_endpoint.cpp
     test_shipped_files.cpp
     test_robustness.cpp
+    test_tapping_pulse.cpp
   LIBS cosim::scenario yaml-cpp
   LABELS unit
   TIMEOUT 60)
