@@ -16,6 +16,15 @@ Parameters parameters_from(const scenario::Scenario& s) {
   p.material.friction = s.material.friction;
   p.material.wall_friction = s.material.wall_friction;
   p.material.tangential_ratio = s.material.tangential_ratio;
+  switch (s.material.characteristic_length) {
+    case scenario::CharacteristicLength::series: p.material.characteristic_length = CharacteristicLength::series; break;
+    case scenario::CharacteristicLength::reference:
+      p.material.characteristic_length = CharacteristicLength::reference;
+      break;
+    case scenario::CharacteristicLength::printed: p.material.characteristic_length = CharacteristicLength::printed; break;
+  }
+  p.material.area_rate = s.material.area_rate == scenario::AreaRate::analytic ? AreaRate::analytic
+                                                                              : AreaRate::backward_difference;
   p.box = {s.box.width, s.box.height, s.box.lid};
   p.gravity = s.gravity;
   if (s.tapping) {

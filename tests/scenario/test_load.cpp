@@ -293,5 +293,19 @@ TEST(ScenarioLoad, AFluidOnlyScenarioWithHolesNeedsNoParticles) {
                ScenarioError);
 }
 
+TEST(ScenarioLoad, ContactModelChoices) {
+  const Scenario s = parse_scenario(kMinimal, "m.yaml",
+                                    std::vector<std::string>{"material.characteristic_length=printed",
+                                                             "material.area_rate=backward-difference"});
+  EXPECT_EQ(s.material.characteristic_length, CharacteristicLength::printed);
+  EXPECT_EQ(s.material.area_rate, AreaRate::backward_difference);
+  expect_reparses_identically(s);
+  const Scenario d = parse_scenario(kMinimal, "m.yaml", {});
+  EXPECT_EQ(d.material.characteristic_length, CharacteristicLength::series);
+  EXPECT_EQ(d.material.area_rate, AreaRate::analytic);
+  EXPECT_THROW(parse_scenario(kMinimal, "m.yaml", std::vector<std::string>{"material.area_rate=forward"}),
+               ScenarioError);
+}
+
 }  // namespace
 }  // namespace cosim::scenario

@@ -3,6 +3,20 @@
 
 namespace cosim::scenario {
 
+std::string_view to_string(CharacteristicLength value) {
+  switch (value) {
+    case CharacteristicLength::series:
+      return "series";
+    case CharacteristicLength::reference:
+      return "reference";
+    case CharacteristicLength::printed:
+      return "printed";
+  }
+  return "series";
+}
+std::string_view to_string(AreaRate value) {
+  return value == AreaRate::analytic ? "analytic" : "backward-difference";
+}
 std::string_view to_string(TappingWalls value) {
   return value == TappingWalls::bottom ? "bottom" : "all";
 }

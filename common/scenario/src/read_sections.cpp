@@ -52,8 +52,9 @@ Box read_box(const Value& value) {
 }
 
 Material read_material(const Value& value) {
-  static constexpr std::string_view kKeys[] = {"density",          "young",        "damping", "friction",
-                                               "tangential_ratio", "wall_friction"};
+  static constexpr std::string_view kKeys[] = {"density",          "young",         "damping",
+                                               "friction",         "wall_friction", "tangential_ratio",
+                                               "characteristic_length", "area_rate"};
   const Map map = value.map(kKeys);
   Material material;
   material.density = read_positive(map.required("density"));
@@ -63,6 +64,16 @@ Material read_material(const Value& value) {
   if (const auto ratio = map.find("tangential_ratio")) material.tangential_ratio = read_positive(*ratio);
   material.wall_friction = material.friction;  // the paper uses one mu for both (Sec. 2)
   if (const auto wall = map.find("wall_friction")) material.wall_friction = read_non_negative(*wall);
+  if (const auto length = map.find("characteristic_length")) {
+    material.characteristic_length = read_choice<CharacteristicLength>(
+        *length, {{"series", CharacteristicLength::series},
+                  {"reference", CharacteristicLength::reference},
+                  {"printed", CharacteristicLength::printed}});
+  }
+  if (const auto rate = map.find("area_rate")) {
+    material.area_rate = read_choice<AreaRate>(
+        *rate, {{"analytic", AreaRate::analytic}, {"backward-difference", AreaRate::backward_difference}});
+  }
   return material;
 }
 

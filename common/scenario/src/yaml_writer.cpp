@@ -138,6 +138,8 @@ std::string to_yaml(const Scenario& scenario) {
   write_number(out, "friction", material.friction);
   write_number(out, "tangential_ratio", material.tangential_ratio);
   write_number(out, "wall_friction", material.wall_friction);
+  write_text(out, "characteristic_length", to_string(material.characteristic_length));
+  write_text(out, "area_rate", to_string(material.area_rate));
   out << YAML::EndMap;
 
   if (const auto& tapping = scenario.tapping) {

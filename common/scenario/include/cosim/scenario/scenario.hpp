@@ -39,6 +39,19 @@ struct Box {
   bool operator==(const Box&) const = default;
 };
 
+/// material.characteristic_length: the length l of eqs. (1)-(2) from the centroid-to-force-point distances l1, l2
+/// (docs/dem.md derives which one gives the continuum sound speed). YAML: series | reference | printed
+enum class CharacteristicLength {
+  series,     ///< l = l1 + l2 (default: the continuum sound speed for any column of blocks)
+  reference,  ///< l = 4 l1 l2 / (l1 + l2), the reference implementation (Matuttis & Chen 2014)
+  printed,    ///< l = l1 l2 / (l1 + l2), eq. (1) as printed (twice the continuum sound speed)
+};
+/// material.area_rate: how dA/dt of eq. (2) is obtained. YAML: analytic | backward-difference
+enum class AreaRate {
+  analytic,             ///< exact rate from the bodies' and walls' velocities (default)
+  backward_difference,  ///< (A(t) - A(t - dt)) / dt per contact (the reference implementation)
+};
+
 /// material: one material for every particle (paper Sec. 2, eqs. (1)-(4)).
 struct Material {
   double density = 0.0;                 ///< particle density, kg/m^3 (> 0, required); mass per depth = density * area
@@ -47,6 +60,8 @@ struct Material {
   double friction = 0.0;                ///< Coulomb friction coefficient mu between particles (>= 0, default 0), 1
   double tangential_ratio = 2.0 / 7.0;  ///< Y_t / Y, the tangential modulus of eq. (3) over Y (> 0, default 2/7), 1
   double wall_friction = 0.0;           ///< Coulomb friction particle-wall (>= 0, default: equal to friction), 1
+  CharacteristicLength characteristic_length = CharacteristicLength::series;  ///< l of eq. (1) (default series)
+  AreaRate area_rate = AreaRate::analytic;                                    ///< dA/dt of eq. (2) (default analytic)
   bool operator==(const Material&) const = default;
 };
 
@@ -209,6 +224,8 @@ struct Scenario {
 };
 
 /// The YAML spelling of each enum value (e.g. "half-sine"), for messages and for writing YAML.
+std::string_view to_string(CharacteristicLength value);
+std::string_view to_string(AreaRate value);
 std::string_view to_string(TappingWalls value);
 std::string_view to_string(PulseShape value);
 std::string_view to_string(FluidTop value);
