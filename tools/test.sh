@@ -9,4 +9,6 @@ cd "$repo"
 "$repo/tools/build.sh"
 
 jobs=$(nproc)
-ctest --test-dir "$repo/build" --output-on-failure --timeout 900 -j "$jobs"
+# SigkillStress.*: the random-kill stress test of the output layer, run by hand (docs/output.md, known limitation).
+ctest --test-dir "$repo/build" --output-on-failure --timeout 900 -j "$jobs" -E '^SigkillStress\.'
+

@@ -27,17 +27,7 @@ Parameters parameters_from(const scenario::Scenario& s) {
                                                                               : AreaRate::backward_difference;
   p.box = {s.box.width, s.box.height, s.box.lid};
   p.gravity = s.gravity;
-  if (s.tapping) {
-    Tapping t;
-    t.walls = s.tapping->walls == scenario::TappingWalls::all ? TappedWalls::all : TappedWalls::bottom;
-    t.amplitude = s.tapping->amplitude;
-    t.duration = s.tapping->duration;
-    t.period = s.tapping->period;
-    t.shape = s.tapping->shape == scenario::PulseShape::rectangle ? PulseShape::rectangle : PulseShape::half_sine;
-    t.start = s.tapping->start;
-    t.count = s.tapping->count;
-    p.tapping = t;
-  }
+  p.tapping = s.tapping;
   p.dt = s.time.dt;
   p.dt_safety = s.time.dt_safety;
   return p;

@@ -1,7 +1,6 @@
 #include "cosim/dem/walls.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace cosim::dem {
 
@@ -23,20 +22,6 @@ const Eigen::Vector2d& WallVelocities::operator[](Wall w) const {
     case Wall::lid: return lid;
   }
   return floor;
-}
-
-double pulse_velocity(const Tapping& tapping, double t) {
-  const double since_start = t - tapping.start;
-  if (since_start < 0.0) return 0.0;
-  const double k = std::floor(since_start / tapping.period);
-  if (tapping.count && k >= static_cast<double>(*tapping.count)) return 0.0;
-  const double tau = since_start - k * tapping.period;
-  if (tau >= tapping.duration) return 0.0;
-  switch (tapping.shape) {
-    case PulseShape::half_sine: return tapping.amplitude * std::sin(std::numbers::pi * tau / tapping.duration);
-    case PulseShape::rectangle: return tapping.amplitude;
-  }
-  return 0.0;
 }
 
 WallVelocities wall_velocities(const std::optional<Tapping>& tapping, double t) {

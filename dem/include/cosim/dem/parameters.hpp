@@ -2,6 +2,8 @@
 // Everything the DEM needs besides the particles: material (eqs. (1)–(4)), box walls, gravity, tapping (Sec. 6)
 // and the time step. Plain values; the app layer fills them from a scenario (from_scenario.hpp).
 
+#include "cosim/scenario/scenario.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -47,21 +49,13 @@ struct BoxWalls {
   bool lid = false;
 };
 
-enum class TappedWalls { bottom, all };
-enum class PulseShape { half_sine, rectangle };
-
 /// Tapping (Sec. 6): the walls keep their position; during a pulse their (dummy) surface velocity is
 /// amplitude·shape(τ) in +y, τ the time since the pulse start. `all` moves left, right and lid walls with the
-/// floor, as one rigid box.
-struct Tapping {
-  TappedWalls walls = TappedWalls::bottom;
-  double amplitude = 0.0;   ///< m/s, peak wall velocity
-  double duration = 1e-3;   ///< s, pulse length
-  double period = 0.4;      ///< s, between pulse starts
-  PulseShape shape = PulseShape::half_sine;
-  double start = 0.0;       ///< s, first pulse start
-  std::optional<std::int64_t> count;  ///< number of pulses; empty: unlimited
-};
+/// floor, as one rigid box. The scenario's own value type: one pulse law for every solver
+/// (cosim/scenario/tapping_pulse.hpp).
+using Tapping = scenario::Tapping;
+using TappedWalls = scenario::TappingWalls;
+using PulseShape = scenario::PulseShape;
 
 struct Parameters {
   Material material;

@@ -2,6 +2,7 @@
 // The box walls as contact partners (half-planes) and the tapping pulses of Sec. 6.
 
 #include "cosim/dem/parameters.hpp"
+#include "cosim/scenario/tapping_pulse.hpp"
 
 #include <Eigen/Core>
 
@@ -34,7 +35,7 @@ using WallForces = std::array<Eigen::Vector2d, kWallCount>;
 
 /// The vertical pulse velocity at time t (m/s): amplitude·sin(π·τ/duration) (half-sine) or amplitude
 /// (rectangle) for τ = t − start − k·period in [0, duration), k = 0, 1, … < count; 0 otherwise.
-double pulse_velocity(const Tapping& tapping, double t);
+using scenario::pulse_velocity;
 
 /// Wall velocities at time t: the floor (and with TappedWalls::all every wall) moves with pulse_velocity in +y.
 WallVelocities wall_velocities(const std::optional<Tapping>& tapping, double t);
