@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "cosim/geometry/polygon.hpp"
 #include "cosim/output/run_file.hpp"
@@ -20,6 +21,13 @@ namespace fs = std::filesystem;
 const fs::path kFluid = fs::path(COSIM_BINARY_DIR) / "bin" / "fluid";
 const fs::path kScenario = fs::path(COSIM_SOURCE_DIR) / "tests/fluid_mesh/data/hydrostatic_holes.yaml";
 
+/// A file in this process's own scratch folder (several test runs may share the machine's temporary folder).
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cosim-fluid-run-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
 int run_fluid(const std::string& arguments) {
   const std::string command = kFluid.string() + " run " + kScenario.string() + " " + arguments + " > /dev/null 2>&1";
   const int status = std::system(command.c_str());
@@ -27,7 +35,7 @@ int run_fluid(const std::string& arguments) {
 }
 
 TEST(FluidRun, HydrostaticHolesFeelTheirBuoyancyAndNoTorque) {
-  const fs::path out = fs::path(testing::TempDir()) / "fluid_run_hydrostatic.h5";
+  const fs::path out = scratch("fluid_run_hydrostatic.h5");
   fs::remove(out);
   ASSERT_EQ(run_fluid("--out " + out.string() + " --force"), 0);
 
@@ -53,7 +61,7 @@ TEST(FluidRun, HydrostaticHolesFeelTheirBuoyancyAndNoTorque) {
 TEST(FluidRun, SpinningHoleIsRemeshedAndTheStoredMeshesKeepTheFluidArea) {
   // Hole 2 spins at 60 rad/s (3.4° per step); a demanding quality bound forces re-meshes. Every stored frame's
   // mesh (its version's triangles at the frame's node positions) must cover |box| − Σ|hole| to 1e-10.
-  const fs::path out = fs::path(testing::TempDir()) / "fluid_run_spinning.h5";
+  const fs::path out = scratch("fluid_run_spinning.h5");
   fs::remove(out);
   ASSERT_EQ(run_fluid("--out " + out.string() + " --force --set 'holes[2].angular_velocity=60' --set time.end=0.008 "
                       "--set fluid.remesh_quality=0.45 --set fluid.scheme=semi-implicit"),
@@ -85,7 +93,7 @@ TEST(FluidRun, SpinningHoleIsRemeshedAndTheStoredMeshesKeepTheFluidArea) {
 }
 
 TEST(FluidRun, HoleOutsideTheBoxIsBadInputAndWritesNothing) {
-  const fs::path out = fs::path(testing::TempDir()) / "fluid_run_bad_hole.h5";
+  const fs::path out = scratch("fluid_run_bad_hole.h5");
   fs::remove(out);
   EXPECT_EQ(run_fluid("--out " + out.string() + " --set 'holes[1].position=[0.03, 0.01]'"), 2);
   EXPECT_FALSE(fs::exists(out));
@@ -93,14 +101,14 @@ TEST(FluidRun, HoleOutsideTheBoxIsBadInputAndWritesNothing) {
 
 TEST(FluidRun, TappingOnlyTheFloorOfAClosedBoxIsBadInput) {
   // Incompressible fluid in a closed box cannot take the floor's inflow: no solution exists.
-  const fs::path out = fs::path(testing::TempDir()) / "fluid_run_closed_tap.h5";
+  const fs::path out = scratch("fluid_run_closed_tap.h5");
   fs::remove(out);
   EXPECT_EQ(run_fluid("--out " + out.string() + " --set fluid.top=wall --set 'tapping={amplitude: 0.1}'"), 2);
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(FluidRun, InvalidTimeStepIsBadInput) {
-  const fs::path out = fs::path(testing::TempDir()) / "fluid_run_bad_dt.h5";
+  const fs::path out = scratch("fluid_run_bad_dt.h5");
   fs::remove(out);
   EXPECT_EQ(run_fluid("--out " + out.string() + " --set 'time.dt=-1'"), 2);
   EXPECT_FALSE(fs::exists(out));
