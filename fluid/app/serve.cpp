@@ -8,6 +8,7 @@
 #include "serve.hpp"
 
 #include "cosim/fluid/pore_flow.hpp"
+#include "cosim/fluid/pore_flow_scenario.hpp"
 #include "cosim/scenario/loader.hpp"
 #include "cosim/version.hpp"
 #include "cosim/wire/solver_server.hpp"
@@ -20,25 +21,6 @@
 
 namespace cosim::fluid::app {
 namespace {
-
-PoreFlowConfig config_from(const scenario::Scenario& s) {
-  const auto& f = *s.fluid;
-  PoreFlowConfig c;
-  c.width = s.box.width;
-  c.height = s.box.height;
-  c.lid = f.top == scenario::FluidTop::wall;
-  c.density = f.density;
-  c.viscosity = f.viscosity;
-  c.gravity = s.gravity;
-  c.mesh_size = f.mesh_size;
-  c.min_angle_deg = f.min_angle;
-  c.remesh.min_shape_quality = f.remesh_quality;
-  c.solver.linearization =
-      f.scheme == scenario::FluidScheme::newton ? Linearization::Newton : Linearization::SemiImplicit;
-  c.solver.max_newton_iterations = f.newton.max_iterations;
-  c.solver.relative_tolerance = f.newton.tolerance;
-  return c;
-}
 
 WallVelocities walls_from(const std::vector<wire::WallVelocity>& walls) {
   WallVelocities w;
@@ -58,7 +40,7 @@ class PoreFlowServer final : public wire::SolverBackend {
   Started start(const wire::Hello& hello) override {
     const auto s = scenario::parse_scenario(hello.scenario_yaml, hello.scenario_name);
     if (!s.fluid) throw std::runtime_error(hello.scenario_name + ": no fluid section: nothing for the fluid to do");
-    config_ = config_from(s);
+    config_ = pore_flow_config(s);
     wire::Handshake h;
     h.solver_name = "cosim-fluid";
     h.solver_version = std::string(cosim::kVersion) + " (" + cosim::kGitRevision + ")";
