@@ -28,6 +28,28 @@ class ShockFront(unittest.TestCase):
         self.assertAlmostEqual(front.speed, c, delta=0.02 * c)
 
 
+class ArrivalFront(unittest.TestCase):
+    def test_front_with_a_rattler(self):
+        # The same column as above, plus a rattler at the top that moves from the first step on: the arrival
+        # fit keeps the front speed, one outlier among 40 points.
+        c, dt = 2.5, 1.0e-6
+        heights = 0.75e-3 + 1.5e-3 * np.arange(40)
+        t = np.arange(0.0, 3.0e-2, dt)
+        elapsed = np.clip(t[:, None] - (heights / c)[None, :], 0.0, None)
+        pos = np.zeros((len(t), 40, 2))
+        pos[:, :, 0] = 1e-4 * (1.0 - np.exp(-elapsed / 2e-5))
+        pos[:, :, 1] = heights
+        pos[:, -1, 0] = 1e-5 * np.sin(2e4 * t)             # the rattler
+        front = measures.arrival_front(t, pos, 0.0, t[-1], threshold=1e-6)
+        self.assertEqual(len(front.heights), 40)
+        # The rattler's point is rejected as an outlier: the front is then sampled as cleanly as without it
+        # (arrival times quantised by dt and the threshold crossing: well inside 1 %).
+        self.assertAlmostEqual(front.speed, c, delta=0.01 * c)
+
+        clean = measures.arrival_front(t, pos[:, :-1], 0.0, t[-1], threshold=1e-6)
+        self.assertAlmostEqual(clean.speed, c, delta=0.005 * c)
+
+
 class PulseAcceleration(unittest.TestCase):
     def test_half_sine_velocity(self):
         # v(t) = A sin(π (t - t0)/T) over the pulse: a_max = Aπ/T, mean upward acceleration (1/T)∫ a⁺ = A/T.

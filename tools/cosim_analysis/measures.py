@@ -69,6 +69,40 @@ def shock_front(frame_time, position, t0: float, t1: float, floor_y: float = 0.0
 
 
 @dataclass
+class ArrivalFront:
+    heights: np.ndarray      # m, heights of the particles the disturbance reached inside the window
+    arrival: np.ndarray      # s, the time each of them first moved by more than the threshold
+    speed: float             # m/s, least-squares slope of height against arrival time
+
+
+def arrival_front(frame_time, position, t0: float, t1: float, threshold: float,
+                  floor_y: float = 0.0) -> ArrivalFront:
+    """The shock front from arrival times, robust to rattlers: a particle's arrival is the first frame in
+    [t0, t1] where its displacement from its position at t0 exceeds `threshold` (m); the front speed is the
+    inverse slope of arrival time against height, fitted by least squares, then refitted once without the
+    outliers (residual above 3 robust standard deviations, 1.4826·MAD): a rattler that moves early is one such
+    outlier, where it would set the running maximum of `shock_front` at once."""
+    sel = np.nonzero((frame_time >= t0) & (frame_time <= t1))[0]
+    if len(sel) < 3:
+        raise ValueError(f"arrival front: only {len(sel)} frames in [{t0}, {t1}]")
+    disp = np.linalg.norm(position[sel] - position[sel[0]][None, :, :], axis=2)   # (frames, N)
+    moved = disp > threshold
+    reached = moved.any(axis=0)
+    first = np.argmax(moved, axis=0)
+    heights = position[sel[0], reached, 1] - floor_y
+    arrival = frame_time[sel][first[reached]]
+    if reached.sum() < 3 or np.ptp(heights) == 0.0:
+        return ArrivalFront(heights, arrival, float("nan"))
+    slowness, offset = np.polyfit(heights, arrival, 1)
+    residual = arrival - (offset + slowness * heights)
+    spread = 1.4826 * np.median(np.abs(residual - np.median(residual)))
+    keep = np.abs(residual) <= 3.0 * spread if spread > 0 else np.ones_like(residual, dtype=bool)
+    if keep.sum() >= 3:
+        slowness, _ = np.polyfit(heights[keep], arrival[keep], 1)
+    return ArrivalFront(heights, arrival, float(1.0 / slowness) if slowness > 0 else float("nan"))
+
+
+@dataclass
 class PulseAcceleration:
     times: np.ndarray         # s
     accel_y: np.ndarray       # m/s^2, vertical acceleration of the particle
