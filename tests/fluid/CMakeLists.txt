@@ -25,3 +25,10 @@ add_test(NAME fluid_bench_unknown_name COMMAND fluid bench no-such-bench)
 set_tests_properties(fluid_bench_unknown_name PROPERTIES LABELS system TIMEOUT 30 WILL_FAIL TRUE)
 add_test(NAME fluid_bench_bad_level COMMAND fluid bench cavity --level 99)
 set_tests_properties(fluid_bench_bad_level PROPERTIES LABELS system TIMEOUT 30 WILL_FAIL TRUE)
+# `fluid bench --out`: the stored fields are the exact Poiseuille solution (read back with h5py).
+find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON3)
+  add_test(NAME fluid_bench_out_stores_the_exact_poiseuille_fields
+           COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py" $<TARGET_FILE:fluid>)
+  set_tests_properties(fluid_bench_out_stores_the_exact_poiseuille_fields PROPERTIES LABELS system TIMEOUT 60)
+endif()
