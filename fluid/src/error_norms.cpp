@@ -2,6 +2,7 @@
 
 #include "cosim/fluid/field_evaluation.hpp"
 #include "element_geometry.hpp"
+#include "element_values.hpp"
 
 namespace cosim::fluid {
 
@@ -10,21 +11,8 @@ namespace {
 // Calls visit(mapped point, dV, u_h, ∇u_h, p_h) at every degree-6 quadrature point of every element.
 template <class Visit>
 void for_each_quadrature_point(const TaylorHoodSpace& space, std::span<const double> solution, Visit&& visit) {
-  const int n2 = space.p2_node_count();
-  const auto& p2 = space.p2_nodes();
   for (int t = 0; t < space.triangle_count(); ++t) {
-    const auto& nodes = space.element_nodes(t);
-    const auto& tri = space.mesh().triangles[static_cast<std::size_t>(t)];
-    ElementCoordinates coords;
-    Eigen::Matrix<double, 6, 2> u;
-    for (int a = 0; a < 6; ++a) {
-      const auto node = static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)]);
-      coords.row(a) = p2[node].transpose();
-      u(a, 0) = solution[node];
-      u(a, 1) = solution[node + static_cast<std::size_t>(n2)];
-    }
-    Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k) p(k) = solution[static_cast<std::size_t>(space.p_dof(tri[static_cast<std::size_t>(k)]))];
+    const auto [coords, u, p] = gather_element_values(space, solution, t);
     for (const auto& q : reference::volume_rule_degree6()) {
       const MappedPoint m = map_point(coords, space.is_curved(t), q);
       const Eigen::Vector2d uh = u.transpose() * q.phi;

@@ -1,6 +1,7 @@
 #include "surface_forces_internal.hpp"
 
 #include "element_geometry.hpp"
+#include "element_values.hpp"
 
 namespace cosim::fluid {
 
@@ -12,25 +13,12 @@ SurfaceForces boundary_integral_forces(const TaylorHoodSpace& space, std::span<c
                                        double viscosity, int marker, const Eigen::Vector2d& about) {
   SurfaceForces f;
   f.about = about;
-  const int n2 = space.p2_node_count();
-  const auto& p2 = space.p2_nodes();
   static const std::array<Eigen::Vector2d, 3> corners{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0),
                                                       Eigen::Vector2d(0, 1)};
   for (const P2BoundaryEdge& be : space.boundary_edges()) {
     if (be.marker != marker) continue;
     const int t = be.triangle;
-    const auto& nodes = space.element_nodes(t);
-    const auto& tri = space.mesh().triangles[static_cast<std::size_t>(t)];
-    ElementCoordinates coords;
-    Eigen::Matrix<double, 6, 2> u;
-    for (int a = 0; a < 6; ++a) {
-      const auto node = static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)]);
-      coords.row(a) = p2[node].transpose();
-      u(a, 0) = solution[node];
-      u(a, 1) = solution[node + static_cast<std::size_t>(n2)];
-    }
-    Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k) p(k) = solution[static_cast<std::size_t>(space.p_dof(tri[static_cast<std::size_t>(k)]))];
+    const auto [coords, u, p] = gather_element_values(space, solution, t);
     const auto [ci, cj] = reference::kEdgeCorners[static_cast<std::size_t>(be.local_edge)];
     const Eigen::Vector2d dxi_ds = corners[static_cast<std::size_t>(cj)] - corners[static_cast<std::size_t>(ci)];
     for (const reference::EdgePoint& q : reference::edge_rule()) {
