@@ -50,6 +50,61 @@ class ArrivalFront(unittest.TestCase):
         self.assertAlmostEqual(clean.speed, c, delta=0.005 * c)
 
 
+def column_with_front(t, c, heights):
+    """The synthetic column of the tests above: particle i moves in x once a front of speed c reaches it."""
+    elapsed = np.clip(t[:, None] - (heights / c)[None, :], 0.0, None)
+    pos = np.zeros((len(t), len(heights), 2))
+    pos[:, :, 0] = 1e-4 * (1.0 - np.exp(-elapsed / 2e-5))
+    pos[:, :, 1] = heights
+    return pos
+
+
+class FrontsWithCreep(unittest.TestCase):
+    """A packing that is still creeping when the pulse starts (a reloaded packing re-settles): the pre-pulse motion
+    must be taken out, otherwise the creep sets the front. The window starts 1 ms before the pulse at t = 0."""
+    c, dt = 2.5, 1.0e-6
+    heights = 0.75e-3 + 1.5e-3 * np.arange(40)
+    t = np.arange(-1.0e-3, 3.0e-2, dt)
+
+    def test_running_max_front_with_a_creeping_top_particle(self):
+        pos = column_with_front(self.t, self.c, self.heights)
+        rng = np.random.default_rng(7)
+        creep = rng.uniform(0.01, 0.2, size=40)                 # m/s, every particle drifts sideways at its rate
+        creep[-1] = 15.0   # the top particle: 3x the largest step displacement of the pulse (1e-4 m / 2e-5 s = 5 m/s)
+        pos[:, :, 0] += creep[None, :] * (self.t - self.t[0])[:, None]
+        # Literally (every particle competes), the top particle leads every step: the running maximum sits at the
+        # top from the first step and nothing below 0.9 of the top advances.
+        literal = measures.shock_front(self.t, pos, 0.0, self.t[-1])
+        self.assertTrue(np.isnan(literal.speed) or abs(literal.speed - self.c) > 0.5 * self.c)
+        # Against each particle's own pre-pulse step displacement (x3), the creepers drop out: the top particle
+        # never moves 3x its creep (5 + 15 < 3 x 15), the others only where the front is (the pulse's 5e-6 m per
+        # step against at most 2e-7 m of creep). The heights are untouched by a sideways drift, so the front is
+        # the clean one of test_front_moving_at_known_speed, within its 2 %.
+        robust = measures.shock_front(self.t, pos, 0.0, self.t[-1], pre_window=1.0e-3)
+        self.assertAlmostEqual(robust.speed, self.c, delta=0.02 * self.c)
+
+    def test_arrival_front_with_creep_everywhere(self):
+        pos = column_with_front(self.t, self.c, self.heights)
+        rng = np.random.default_rng(11)
+        drift = rng.uniform(-1e-3, 1e-3, size=(40, 2))          # m/s: 30 ms of it moves a particle up to 30 µm
+        pos += drift[None, :, :] * (self.t - self.t[0])[:, None, None]
+        threshold = 1e-6                                         # m, 1 % of the pulse's displacement
+        # Fixed threshold: every particle whose drift covers 1 µm before the front reaches it arrives early
+        # (|v| = 1e-3 m/s takes 1 ms) and the slope is wrong by far more than the 1 % of the clean column.
+        literal = measures.arrival_front(self.t, pos, 0.0, self.t[-1], threshold)
+        self.assertTrue(np.isnan(literal.speed) or abs(literal.speed - self.c) > 0.05 * self.c)
+        # Drift from the pre-pulse millisecond taken out (it is exactly linear here, so it cancels exactly): the
+        # clean column's answer, within the clean test's 0.5 %.
+        robust = measures.arrival_front(self.t, pos, 0.0, self.t[-1], threshold, pre_window=1.0e-3)
+        self.assertEqual(len(robust.heights), 40)
+        self.assertAlmostEqual(robust.speed, self.c, delta=0.005 * self.c)
+
+    def test_pre_window_must_hold_frames(self):
+        pos = column_with_front(self.t, self.c, self.heights)
+        with self.assertRaises(ValueError):
+            measures.shock_front(self.t[1000:], pos[1000:], 0.0, self.t[-1], pre_window=1.0e-3)
+
+
 class PulseAcceleration(unittest.TestCase):
     def test_half_sine_velocity(self):
         # v(t) = A sin(π (t - t0)/T) over the pulse: a_max = Aπ/T, mean upward acceleration (1/T)∫ a⁺ = A/T.

@@ -7,9 +7,34 @@ from dataclasses import dataclass
 import numpy as np
 
 
-def scaled_centre_of_mass(com_y: np.ndarray) -> np.ndarray:
-    """Sec. 6.1: the height of the centre of mass scaled to 1 at the start."""
-    return com_y / com_y[0]
+def scaled_centre_of_mass(com_y: np.ndarray, time: np.ndarray | None = None,
+                          t_ref: float | None = None) -> np.ndarray:
+    """Sec. 6.1: the height of the centre of mass scaled to 1 at the start: at the first row, or, with `time`
+    and `t_ref`, at the last row not after t_ref (the start of the tapping, after the packing has relaxed)."""
+    if time is None or t_ref is None:
+        return com_y / com_y[0]
+    i = max(int(np.searchsorted(time, t_ref, side="right")) - 1, 0)
+    return com_y / com_y[i]
+
+
+def every_step_span(frame_time: np.ndarray, t: float) -> tuple[float, float] | None:
+    """The interval of consecutive frames around time t written at the smallest frame spacing (every step of
+    an output.window), or None when t lies outside it. Frame spacings within 1 % of the smallest count as one."""
+    if len(frame_time) < 3:
+        return None
+    gaps = np.diff(frame_time)
+    fine = gaps <= 1.01 * gaps.min()
+    i = int(np.searchsorted(frame_time, t))          # first frame at or after t
+    if i >= len(frame_time) or i == 0 and frame_time[0] > t + gaps.min():
+        return None
+    lo = hi = min(i, len(gaps) - 1)
+    if not fine[lo]:
+        return None
+    while lo > 0 and fine[lo - 1]:
+        lo -= 1
+    while hi + 1 < len(gaps) and fine[hi + 1]:
+        hi += 1
+    return float(frame_time[lo]), float(frame_time[hi + 1])
 
 
 @dataclass
@@ -36,26 +61,50 @@ def pulses(tapping: dict, t_end: float) -> list[Pulse]:
 
 @dataclass
 class ShockFront:
-    times: np.ndarray        # s, the output steps inside the pulse window
+    times: np.ndarray        # s, the output steps after t0 in which some particle moved beyond its pre-pulse noise
     heights: np.ndarray      # m, height of the particle with the largest displacement in that step (Fig. 8)
     speed: float             # m/s, least-squares slope of the front (see shock_front)
     fit_intercept: float     # m
     fit_points: int
 
 
-def shock_front(frame_time, position, t0: float, t1: float, floor_y: float = 0.0) -> ShockFront:
+def _pre_pulse_frames(frame_time, t0: float, pre_window: float | None):
+    """Indices of the frames in [t0 - pre_window, t0] (the particles' motion before the pulse)."""
+    if not pre_window:
+        return np.zeros(0, dtype=int)
+    return np.nonzero((frame_time >= t0 - pre_window) & (frame_time <= t0))[0]
+
+
+def shock_front(frame_time, position, t0: float, t1: float, floor_y: float = 0.0,
+                pre_window: float | None = None, noise_factor: float = 3.0) -> ShockFront:
     """Fig. 8: in every step of [t0, t1] the particle with the largest displacement since the previous step, and
     its height. The front is the running maximum of that height (the furthest the disturbance has reached); its
-    speed is the least-squares slope of the front over the points where it advances, up to the top of the
-    packing. Needs every step written in [t0, t1] (the output window)."""
+    speed is the least-squares slope of the front over the points where it advances, up to 0.9 of the top of the
+    packing. Needs every step written in [t0 - pre_window, t1] (the output window).
+
+    Creep: a packing that is still moving when the pulse starts (a reloaded packing re-settles) has particles
+    whose step-to-step displacement beats the pulse's far from the floor. With `pre_window` (s), a particle's
+    noise level is its largest step displacement in [t0 - pre_window, t0]; in a step after t0 only particles that
+    moved more than `noise_factor` times their own noise level compete, and steps where none did have no point.
+    Without it every particle competes (the paper's literal definition, right for a packing at rest)."""
     sel = np.nonzero((frame_time >= t0) & (frame_time <= t1))[0]
     if len(sel) < 3:
         raise ValueError(f"shock front: only {len(sel)} frames in [{t0}, {t1}]; write every step there "
                          "(output.window)")
     disp = np.linalg.norm(position[sel[1:]] - position[sel[:-1]], axis=2)   # (steps, N)
-    leader = np.argmax(disp, axis=1)
-    times = frame_time[sel[1:]]
-    heights = position[sel[1:], :, 1][np.arange(len(leader)), leader] - floor_y
+    pre = _pre_pulse_frames(frame_time, t0, pre_window)
+    if len(pre) >= 2:
+        noise = np.linalg.norm(position[pre[1:]] - position[pre[:-1]], axis=2).max(axis=0)   # (N,) m per step
+        disp = np.where(disp > noise_factor * noise[None, :], disp, 0.0)
+    elif pre_window:
+        raise ValueError(f"shock front: fewer than 2 frames in the pre-pulse window [{t0 - pre_window}, {t0}]; "
+                         "start output.window earlier")
+    live = disp.max(axis=1) > 0.0
+    leader = np.argmax(disp, axis=1)[live]
+    times = frame_time[sel[1:]][live]
+    heights = position[sel[1:], :, 1][live][np.arange(len(leader)), leader] - floor_y
+    if len(times) == 0:
+        return ShockFront(times, heights, float("nan"), float("nan"), 0)
     front = np.maximum.accumulate(heights)
     advancing = np.concatenate([[True], np.diff(front) > 0])
     top = position[sel[0], :, 1].max() - floor_y
@@ -71,22 +120,45 @@ def shock_front(frame_time, position, t0: float, t1: float, floor_y: float = 0.0
 @dataclass
 class ArrivalFront:
     heights: np.ndarray      # m, heights of the particles the disturbance reached inside the window
-    arrival: np.ndarray      # s, the time each of them first moved by more than the threshold
+    arrival: np.ndarray      # s, the time each of them first moved by more than its threshold
     speed: float             # m/s, least-squares slope of height against arrival time
 
 
 def arrival_front(frame_time, position, t0: float, t1: float, threshold: float,
-                  floor_y: float = 0.0) -> ArrivalFront:
+                  floor_y: float = 0.0, pre_window: float | None = None,
+                  noise_factor: float = 3.0) -> ArrivalFront:
     """The shock front from arrival times, robust to rattlers: a particle's arrival is the first frame in
-    [t0, t1] where its displacement from its position at t0 exceeds `threshold` (m); the front speed is the
+    [t0, t1] where its displacement from its position at t0 exceeds its threshold (m); the front speed is the
     inverse slope of arrival time against height, fitted by least squares, then refitted once without the
     outliers (residual above 3 robust standard deviations, 1.4826·MAD): a rattler that moves early is one such
-    outlier, where it would set the running maximum of `shock_front` at once."""
+    outlier, where it would set the running maximum of `shock_front` at once.
+
+    Creep: with `pre_window` (s) each particle's motion before the pulse is taken out. Its drift velocity is the
+    mean over [t0 - pre_window, t0], and its displacement after t0 is measured from the drift's extrapolation
+    x(t0) + v_drift·(t − t0); its threshold is the larger of `threshold` and `noise_factor` times its largest
+    deviation from a straight drift inside the pre-pulse window. Without it the displacement is from x(t0)
+    and the threshold is `threshold` for every particle (right for a packing at rest)."""
     sel = np.nonzero((frame_time >= t0) & (frame_time <= t1))[0]
     if len(sel) < 3:
         raise ValueError(f"arrival front: only {len(sel)} frames in [{t0}, {t1}]")
-    disp = np.linalg.norm(position[sel] - position[sel[0]][None, :, :], axis=2)   # (frames, N)
-    moved = disp > threshold
+    n = position.shape[1]
+    drift = np.zeros((n, 2))
+    limit = np.full(n, float(threshold))
+    pre = _pre_pulse_frames(frame_time, t0, pre_window)
+    if len(pre) >= 2:
+        tp = frame_time[pre]
+        span = tp[-1] - tp[0]
+        drift = (position[pre[-1]] - position[pre[0]]) / span                          # (N, 2) m/s
+        line = position[pre[-1]][None] + drift[None] * (tp - tp[-1])[:, None, None]
+        wobble = np.linalg.norm(position[pre] - line, axis=2).max(axis=0)             # (N,) m
+        limit = np.maximum(limit, noise_factor * wobble)
+    elif pre_window:
+        raise ValueError(f"arrival front: fewer than 2 frames in the pre-pulse window [{t0 - pre_window}, {t0}]; "
+                         "start output.window earlier")
+    elapsed = (frame_time[sel] - frame_time[sel[0]])[:, None, None]
+    expected = position[sel[0]][None] + drift[None] * elapsed
+    disp = np.linalg.norm(position[sel] - expected, axis=2)                           # (frames, N)
+    moved = disp > limit[None, :]
     reached = moved.any(axis=0)
     first = np.argmax(moved, axis=0)
     heights = position[sel[0], reached, 1] - floor_y
@@ -107,29 +179,46 @@ class PulseAcceleration:
     times: np.ndarray         # s
     accel_y: np.ndarray       # m/s^2, vertical acceleration of the particle
     gamma_mean: float         # mean over the pulse of the upward acceleration, over g (the paper's Γ̄)
+    gamma_mean_abs: float     # mean over the pulse of |a_y|, over g (the other reading of "average acceleration")
     gamma_max: float          # maximum upward acceleration over the pulse, over g (Γ_max)
 
 
 def pulse_acceleration(frame_time, velocity_y, pulse: Pulse, g: float) -> PulseAcceleration:
     """Fig. 7: acceleration of one particle during a pulse, by central differences of its velocity over the
     frames of the pulse window. Γ̄ = (1/T) ∫_pulse max(a_y, 0) dt / g and Γ_max = max a_y / g over the pulse of
-    duration T: the mean and peak upward acceleration the pulse imparts, in units of gravity."""
+    duration T: the mean and peak upward acceleration the pulse imparts, in units of gravity. Also
+    (1/T) ∫_pulse |a_y| dt / g, which counts the deceleration too (twice Γ̄ for a particle that follows a pulse
+    and comes back to rest)."""
     t = frame_time
     a = np.gradient(velocity_y, t)
     inside = (t >= pulse.start) & (t <= pulse.start + pulse.duration)
     if inside.sum() < 3:
         raise ValueError("pulse acceleration: fewer than 3 frames inside the pulse; write every step there")
     ti, ai = t[inside], a[inside]
-    up = np.maximum(ai, 0.0)
-    mean = np.trapz(up, ti) / pulse.duration
-    return PulseAcceleration(ti, ai, float(mean / g), float(ai.max() / g))
+    mean = np.trapz(np.maximum(ai, 0.0), ti) / pulse.duration
+    mean_abs = np.trapz(np.abs(ai), ti) / pulse.duration
+    return PulseAcceleration(ti, ai, float(mean / g), float(mean_abs / g), float(ai.max() / g))
 
 
-def lowest_layer_particle(position0: np.ndarray, box_width: float) -> int:
-    """A particle of the lowest layer: among the particles whose centre is within the lowest tenth of the
-    packing's height range, the one nearest the middle of the box (away from the side walls)."""
-    y = position0[:, 1]
-    low = np.nonzero(y <= y.min() + 0.1 * (y.max() - y.min()))[0]
+def floor_particles(position0, angle0, vertices, offsets, floor_y: float = 0.0) -> np.ndarray:
+    """The lowest layer: indices of the particles whose outline (world frame, at the frame given) reaches the
+    floor y = floor_y, i.e. that are in contact with it."""
+    out = []
+    for i in range(len(offsets) - 1):
+        c, s = np.cos(angle0[i]), np.sin(angle0[i])
+        body = vertices[offsets[i]:offsets[i + 1]]
+        lowest = position0[i, 1] + (s * body[:, 0] + c * body[:, 1]).min()
+        if lowest <= floor_y:
+            out.append(i)
+    return np.array(out, dtype=int)
+
+
+def lowest_layer_particle(position0, angle0, vertices, offsets, box_width: float) -> int:
+    """Fig. 7's "particle in the lowest layer": of the particles in contact with the floor, the one nearest the
+    middle of the box (away from the side walls). With none in contact (a packing lifted off), the lowest one."""
+    low = floor_particles(position0, angle0, vertices, offsets)
+    if len(low) == 0:
+        return int(np.argmin(position0[:, 1]))
     return int(low[np.argmin(np.abs(position0[low, 0] - 0.5 * box_width))])
 
 

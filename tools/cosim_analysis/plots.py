@@ -27,19 +27,32 @@ def centre_of_mass(curves: dict, path, zoom_after: float | None = None):
     plt.close(fig)
 
 
-def shock_front(fronts: dict, path):
-    """Fig. 8: height of the most displaced particle per step, with the fitted front."""
-    fig, ax = plt.subplots(figsize=(6, 4))
+def shock_front(fronts: dict, path, arrivals: dict | None = None):
+    """Fig. 8: height of the most displaced particle per step, with the fitted front over the heights it was fitted
+    to; beside it (when given) the arrival time of the disturbance at each particle's height."""
+    panels = 2 if arrivals else 1
+    fig, axes = plt.subplots(1, panels, figsize=(6 * panels, 4), squeeze=False)
+    ax = axes[0, 0]
     for (label, front), marker in zip(fronts.items(), ["*", "o", "s", "^"]):
         ax.plot(front.times * 1e3, front.heights * 1e3, marker, ms=3, ls="none", label=label)
         if np.isfinite(front.speed):
-            ax.plot(front.times * 1e3, (front.fit_intercept + front.speed * front.times) * 1e3, "--", lw=1,
+            top = front.heights.max()
+            t_line = front.times[(front.fit_intercept + front.speed * front.times) <= top]
+            ax.plot(t_line * 1e3, (front.fit_intercept + front.speed * t_line) * 1e3, "--", lw=1,
                     label=f"{label}: {front.speed:.2f} m/s")
     ax.set_xlabel("t [ms]")
-    ax.set_ylabel("height [mm]")
+    ax.set_ylabel("height of the most displaced particle [mm]")
     ax.legend(fontsize=8)
+    if arrivals:
+        ax = axes[0, 1]
+        for (label, arr), marker in zip(arrivals.items(), ["*", "o", "s", "^"]):
+            ax.plot(arr.arrival * 1e3, arr.heights * 1e3, marker, ms=3, ls="none",
+                    label=f"{label}: {arr.speed:.2f} m/s")
+        ax.set_xlabel("arrival time [ms]")
+        ax.set_ylabel("particle height [mm]")
+        ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
