@@ -6,6 +6,7 @@ add_library(cosim_dem
   src/walls.cpp
   src/neighbour_search.cpp
   src/simulation.cpp
+  src/simulation_state.cpp
   src/generation.cpp
   src/from_scenario.cpp
   src/recording.cpp

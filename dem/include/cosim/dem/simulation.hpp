@@ -22,6 +22,8 @@
 
 namespace cosim::dem {
 
+struct SimulationState;  // simulation_state.hpp
+
 /// The simulation became unphysical (non-finite state, a velocity above the continuum sound speed, an overlap
 /// above a quarter of a particle's area). what() names the step, time, particle and a smaller dt to try.
 class BlowUpError : public std::runtime_error {
@@ -57,6 +59,13 @@ class Simulation {
 
   /// One Gear BDF2 predictor–corrector step of dt. Throws BlowUpError (the state is that of the failed step).
   void step();
+
+  /// Everything the next step depends on (include simulation_state.hpp). O(particles + contacts).
+  SimulationState state() const;
+  /// Puts a state() back: the following steps repeat those after state() to the bit. Throws
+  /// std::invalid_argument (naming the item) unless the state has this simulation's dt and particle count, the
+  /// same bodies, masses and inertias, and consistent sizes and contact keys.
+  void restore(const SimulationState& state);
 
   double time() const { return time_; }
   std::int64_t step_count() const { return step_count_; }

@@ -1,0 +1,6 @@
+# Checkpoint and restart (issue #7): in-memory state snapshots, HDF5 checkpoints, --restart.
+# Labels: unit (exact, bit-for-bit reproducibility of restored states).
+cosim_add_test(NAME test_checkpoint_state
+  SOURCES test_dem_state.cpp
+  LIBS cosim::dem
+  LABELS unit TIMEOUT 120)
