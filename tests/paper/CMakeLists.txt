@@ -1,0 +1,10 @@
+# Shortened versions of the paper's experiments (issue #6): the orderings that must hold at the shortened size,
+# each derived in the test. Debian's python3 (h5py) drives the real `dem` executable.
+find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON3)
+  add_test(NAME paper.friction_ordering
+           COMMAND ${DEBIAN_PYTHON3} -m unittest -v test_friction_ordering
+           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+  set_tests_properties(paper.friction_ordering PROPERTIES LABELS system TIMEOUT 240
+    ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch")
+endif()
