@@ -116,6 +116,39 @@ class PulseAcceleration(unittest.TestCase):
         self.assertAlmostEqual(acc.gamma_mean, amplitude / duration / g, delta=1e-3 * acc.gamma_mean)
 
 
+class LowestLayer(unittest.TestCase):
+    def test_particles_touching_the_floor(self):
+        # Three unit-ish squares of side 2 mm: one pressing 1 µm into the floor at x = 10 mm, one resting exactly on
+        # it at x = 25 mm rotated by 90° (the same square), one 1 µm above it. The first two are the lowest layer;
+        # the one nearest the middle of a 40 mm box (x = 20 mm) is the second.
+        square = 1e-3 * np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])
+        vertices = np.vstack([square] * 3)
+        offsets = np.array([0, 4, 8, 12])
+        position = np.array([[10e-3, 1e-3 - 1e-6], [25e-3, 1e-3], [18e-3, 1e-3 + 1e-6]])
+        angle = np.array([0.0, np.pi / 2, 0.0])
+        self.assertEqual(list(measures.floor_particles(position, angle, vertices, offsets)), [0, 1])
+        self.assertEqual(measures.lowest_layer_particle(position, angle, vertices, offsets, 40e-3), 1)
+
+
+class EveryStepSpan(unittest.TestCase):
+    def test_window_inside_coarse_frames(self):
+        # Frames every 1 ms, and every 10 µs inside [0.198, 0.24] (an output.window).
+        coarse = np.arange(0.0, 1.0, 1e-3)
+        fine = 0.198 + 1e-5 * np.arange(4201)
+        t = np.unique(np.round(np.concatenate([coarse, fine]), 12))
+        lo, hi = measures.every_step_span(t, 0.2)
+        self.assertAlmostEqual(lo, 0.198, places=9)
+        self.assertAlmostEqual(hi, 0.24, places=9)
+        self.assertIsNone(measures.every_step_span(t, 0.6))
+
+    def test_scaled_at_the_first_pulse(self):
+        t = np.linspace(0.0, 1.0, 11)
+        y = 2.0 - t
+        scaled = measures.scaled_centre_of_mass(y, t, 0.25)     # the last row not after 0.25 s is t = 0.2
+        self.assertAlmostEqual(scaled[2], 1.0, places=14)
+        self.assertAlmostEqual(scaled[-1], 1.0 / 1.8, places=14)
+
+
 class PowerLaw(unittest.TestCase):
     def test_exact_power_law(self):
         mu = np.array([0.0, 0.01, 0.05, 0.1, 0.2, 0.3])

@@ -45,8 +45,14 @@ class Run:
 
 
 def _dataset(f: h5py.File, name: str, path: Path) -> np.ndarray:
+    """A dataset of the contract; appendable ones only up to their group's committed count (docs/output.md:
+    rows beyond it may belong to an output step a killed or still running writer has not finished)."""
     if name not in f:
         raise RunFileError(f"{path}: missing dataset {name} (see docs/output.md)")
+    group = name.rsplit("/", 1)[0]
+    committed = {"/series": "rows", "/frames": "count"}.get(group)
+    if committed and committed in f[group].attrs:
+        return f[name][:int(f[group].attrs[committed])]
     return f[name][()]
 
 
