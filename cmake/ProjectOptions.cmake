@@ -1,11 +1,38 @@
 # cosim::options: warnings and sanitizer flags every project target links PRIVATE.
+option(COSIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang, with COSIM_SANITIZE)" OFF)
+
 add_library(cosim_options INTERFACE)
 add_library(cosim::options ALIAS cosim_options)
 target_compile_options(cosim_options INTERFACE
-  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow=local -Wno-unused-parameter>)
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>
+  # the same check under each compiler's name (clang, used by COSIM_SANITIZE, does not know -Wshadow=local)
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU>:-Wshadow=local>
+  $<$<COMPILE_LANG_AND_ID:CXX,Clang>:-Wshadow-uncaptured-local>
+  $<$<COMPILE_LANGUAGE:CXX>:-Wno-unused-parameter>)
+# COSIM_SANITIZE: AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer; the first finding aborts
+# the process (-fno-sanitize-recover=all), so a test that trips one fails. Line tables only: readable stacks,
+# small objects. tools/sanitize.sh builds this with clang into build-sanitize/.
 if(COSIM_SANITIZE)
-  target_compile_options(cosim_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(cosim_sanitize_debug -gline-tables-only)
+  else()
+    set(cosim_sanitize_debug -g1)
+  endif()
+  target_compile_options(cosim_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer ${cosim_sanitize_debug})
   target_link_options(cosim_options INTERFACE -fsanitize=address,undefined)
+endif()
+# COSIM_FUZZ (clang only, implies COSIM_SANITIZE): every project target gets libFuzzer's coverage instrumentation
+# (-fsanitize=fuzzer-no-link) and tests/fuzz/ builds the harnesses (cosim_add_fuzzer in tests/fuzz/).
+if(COSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "COSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+      "-DCMAKE_C_COMPILER=clang")
+  endif()
+  if(NOT COSIM_SANITIZE)
+    message(FATAL_ERROR "COSIM_FUZZ needs COSIM_SANITIZE=ON (a harness without ASan/UBSan finds only crashes)")
+  endif()
+  target_compile_options(cosim_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # cosim_add_test(NAME name SOURCES a.cpp ... LIBS lib ... [LABELS l ...] [TIMEOUT s])
@@ -15,6 +42,10 @@ function(cosim_add_test)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
+  endif()
+  if(COSIM_SANITIZE)
+    # ASan + UBSan (at -O1, tools/sanitize.sh) run the suite several times slower: the same tests, longer limits.
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main cosim::options)

@@ -1,0 +1,9 @@
+# Wide system, bottom tapping, dry (paper Sec. 7.1, Figs. 7-9).
+#   build/bin/dem run scenarios/paper/wide-bottom-dry.yaml
+time:      {end: 4.0}
+box:       {width: 0.06, height: 0.2}
+gravity:   [0.0, -9.81]
+material:  {density: 5000, young: 1.0e6, damping: 1.5, friction: 0.3, tangential_ratio: 0.285714}
+tapping:   {walls: bottom, amplitude: 0.085, duration: 1.0e-3, period: 0.4, shape: half-sine, start: 0.005}
+particles: {from: ../prepared/wide.h5}
+output:    {file: wide-bottom-dry.h5, interval: 1.0e-3, window: [0.004, 0.010]}
