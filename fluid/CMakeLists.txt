@@ -40,5 +40,6 @@ target_link_libraries(fluid PRIVATE cosim::wire cosim::scenario)
 
 # The moving-domain solver (owned by the mesh engineer): PoreFlow, its field transfer, and `fluid run`.
 target_sources(cosim_fluid PRIVATE src/pore_flow.cpp src/pore_flow_transfer.cpp)
+target_sources(cosim_fluid PRIVATE src/pore_flow_state.cpp)  # snapshots (checkpoint engineer)
 target_sources(fluid PRIVATE app/run_command.cpp)  # `fluid run` (mesh engineer)
 target_link_libraries(fluid PRIVATE cosim::scenario cosim::output)

@@ -254,6 +254,35 @@ FlowState NavierStokesSolver::state() const {
   return s;
 }
 
+SolverHistory NavierStokesSolver::history() const {
+  const Impl& m = *impl_;
+  return {m.x, m.u_n, m.u_nm1, m.history_length, m.dt_prev, m.t, m.last_residual, m.last_residual_true_stress};
+}
+
+void NavierStokesSolver::restore_history(const SolverHistory& h) {
+  Impl& m = *impl_;
+  const auto dofs = static_cast<std::size_t>(m.space.dof_count());
+  const auto p2 = static_cast<std::size_t>(m.space.p2_node_count());
+  auto expect = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("NavierStokesSolver::restore_history: " + what);
+  };
+  expect(h.solution.size() == dofs, std::to_string(h.solution.size()) + " dofs, the space has " + std::to_string(dofs));
+  expect(h.steps >= 0 && h.steps <= 2, "history length " + std::to_string(h.steps) + " (0, 1 or 2)");
+  expect(h.steps < 1 || h.u_n.size() == p2, "u_n has " + std::to_string(h.u_n.size()) + " of " + std::to_string(p2) + " P2 nodes");
+  expect(h.steps < 2 || h.u_nm1.size() == p2, "u_{n-1} has " + std::to_string(h.u_nm1.size()) + " of " + std::to_string(p2) + " P2 nodes");
+  expect(h.steps < 2 || h.dt_previous > 0, "previous step " + std::to_string(h.dt_previous) + " s (> 0 with a BDF2 history)");
+  expect(h.last_residual.empty() || h.last_residual.size() == dofs, "last residual size");
+  expect(h.last_residual_true_stress.size() == h.last_residual.size(), "true-stress residual size");
+  m.x = h.solution;
+  m.u_n = h.u_n;
+  m.u_nm1 = h.u_nm1;
+  m.history_length = h.steps;
+  m.dt_prev = h.dt_previous;
+  m.t = h.time;
+  m.last_residual = h.last_residual;
+  m.last_residual_true_stress = h.last_residual_true_stress;
+}
+
 SurfaceForces NavierStokesSolver::surface_forces(int marker, const Eigen::Vector2d& about) const {
   const Impl& m = *impl_;
   SurfaceForces f = boundary_integral_forces(m.space, m.x, m.problem.viscosity, marker, about);

@@ -1,11 +1,13 @@
 // PoreFlow: ALE mesh motion, re-meshing and the Navier–Stokes step in the pore space (see pore_flow.hpp).
 #include "cosim/fluid/pore_flow.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "cosim/fluid/pore_flow_state.hpp"
 #include "cosim/fluid/pore_flow_transfer.hpp"
 #include "cosim/fluid/project_divergence_free.hpp"
 
@@ -49,6 +51,11 @@ struct PoreFlow::Impl {
   // construction, a re-mesh or set_state: the solver's next step is BDF1 then, and so is w.
   std::vector<Eigen::Vector2d> p2_previous;
   double dt_previous = 0;
+  // The current mesh as generated and the poses it was generated at (the mesh-motion reference), and the
+  // boundary data of the last step: kept for snapshot() (pore_flow_state.hpp).
+  Mesh generated_mesh;
+  std::vector<RigidPose> generated_poses;
+  PoreFlowBoundaryData boundary;
 
   std::vector<int> core_markers() const {
     std::vector<int> markers;
@@ -94,6 +101,8 @@ struct PoreFlow::Impl {
   void build(std::span<const RigidPose> at) {
     Mesh mesh = generate_mesh(domain_at(at), sizing());
     motion = std::make_unique<MeshMotion>(mesh, core_markers(), at, config.extension);
+    generated_mesh = mesh;
+    generated_poses.assign(at.begin(), at.end());
     solver = std::make_unique<NavierStokesSolver>(TaylorHoodSpace(std::move(mesh)), problem(), config.solver);
   }
 
@@ -125,6 +134,9 @@ struct PoreFlow::Impl {
     for (std::size_t i = 0; i < config.cores.size(); ++i)
       solver->set_boundary_condition(PoreFlowMarkers::core(static_cast<int>(i)),
                                      RigidBodyMotion{velocities[i], angular_velocities[i], at[i].position});
+    boundary.walls = walls;
+    boundary.core_velocities.assign(velocities.begin(), velocities.end());
+    boundary.core_angular_velocities.assign(angular_velocities.begin(), angular_velocities.end());
   }
 };
 
@@ -134,6 +146,8 @@ PoreFlow::PoreFlow(PoreFlowConfig config, std::span<const RigidPose> poses) : im
   m.config = std::move(config);
   m.poses.assign(poses.begin(), poses.end());
   for (const auto& core : m.config.cores) m.core_centroids_body.push_back(geometry::centroid(core));
+  m.boundary.core_velocities.assign(m.poses.size(), Eigen::Vector2d::Zero());
+  m.boundary.core_angular_velocities.assign(m.poses.size(), 0.0);
   try {
     m.build(m.poses);
   } catch (const std::invalid_argument& e) {
@@ -215,6 +229,79 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
   step.remesh_count = m.remesh_count;
   step.seconds.total = seconds_since(start);
   return step;
+}
+
+PoreFlowState PoreFlow::snapshot() const {
+  const auto& m = *impl_;
+  PoreFlowState s;
+  s.generated_mesh = m.generated_mesh;
+  s.generated_poses = m.generated_poses;
+  s.p2_nodes = m.solver->space().p2_nodes();
+  s.poses = m.poses;
+  s.boundary = m.boundary;
+  s.solver = m.solver->history();
+  s.p2_previous = m.p2_previous;
+  s.dt_previous = m.dt_previous;
+  s.remesh_count = m.remesh_count;
+  s.mesh_version = m.mesh_version;
+  return s;
+}
+
+void PoreFlow::restore(const PoreFlowState& s) {
+  auto& m = *impl_;
+  const std::size_t n = m.config.cores.size();
+  auto expect = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("PoreFlow::restore: " + what);
+  };
+  const std::string cores = " for " + std::to_string(n) + " cores";
+  expect(s.generated_poses.size() == n, std::to_string(s.generated_poses.size()) + " generation poses" + cores);
+  expect(s.poses.size() == n, std::to_string(s.poses.size()) + " poses" + cores);
+  expect(s.boundary.core_velocities.size() == n && s.boundary.core_angular_velocities.size() == n,
+         "boundary velocities of " + std::to_string(s.boundary.core_velocities.size()) + " cores" + cores);
+  expect(s.remesh_count >= 0 && s.mesh_version >= 0, "negative re-mesh counters");
+  // The same mesh as generated (topology and reference positions): keep the space, mesh motion and solver (with
+  // their factorizations' symbolic analyses); otherwise build them from the state's mesh, as build() does.
+  std::unique_ptr<MeshMotion> motion;
+  std::unique_ptr<NavierStokesSolver> solver;
+  const bool same_mesh = bitwise_equal(s.generated_mesh, m.generated_mesh) && s.generated_poses.size() == m.generated_poses.size() &&
+                         std::equal(s.generated_poses.begin(), s.generated_poses.end(), m.generated_poses.begin(),
+                                    [](const RigidPose& a, const RigidPose& b) { return a.position == b.position && a.angle == b.angle; });
+  if (!same_mesh) {
+    try {
+      motion = std::make_unique<MeshMotion>(s.generated_mesh, m.core_markers(), s.generated_poses, m.config.extension);
+      solver = std::make_unique<NavierStokesSolver>(TaylorHoodSpace(s.generated_mesh), m.problem(), m.config.solver);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string("PoreFlow::restore: the state's mesh is not a pore-space mesh of this "
+                                              "configuration: ") + e.what());
+    }
+  }
+  const NavierStokesSolver& target = solver ? *solver : *m.solver;
+  const auto p2_count = static_cast<std::size_t>(target.space().p2_node_count());
+  expect(s.p2_nodes.size() == p2_count, std::to_string(s.p2_nodes.size()) + " P2 nodes, the mesh has " + std::to_string(p2_count));
+  expect(s.p2_previous.empty() || (s.p2_previous.size() == p2_count && s.dt_previous > 0),
+         "previous P2 nodes (" + std::to_string(s.p2_previous.size()) + ") or previous step (" + std::to_string(s.dt_previous) + " s)");
+  // restore_history() checks the same again; here nothing of this PoreFlow has changed yet.
+  const auto dof_count = static_cast<std::size_t>(target.space().dof_count());
+  expect(s.solver.solution.size() == dof_count, std::to_string(s.solver.solution.size()) + " dofs, the mesh has " + std::to_string(dof_count));
+  expect((s.solver.steps < 1 || s.solver.u_n.size() == p2_count) && (s.solver.steps < 2 || s.solver.u_nm1.size() == p2_count),
+         "velocity history sizes do not match the mesh");
+  const std::vector<Eigen::Vector2d> vertices(s.p2_nodes.begin(),
+                                              s.p2_nodes.begin() + static_cast<std::ptrdiff_t>(target.space().vertex_count()));
+  if (motion) {
+    m.motion = std::move(motion);
+    m.solver = std::move(solver);
+    m.generated_mesh = s.generated_mesh;
+    m.generated_poses = s.generated_poses;
+  }
+  m.motion->accept(vertices, s.poses);
+  m.solver->set_mesh_nodes(s.p2_nodes);
+  m.poses = s.poses;
+  m.set_boundary_data(s.poses, s.boundary.core_velocities, s.boundary.core_angular_velocities, s.boundary.walls);
+  m.solver->restore_history(s.solver);
+  m.p2_previous = s.p2_previous;
+  m.dt_previous = s.dt_previous;
+  m.remesh_count = s.remesh_count;
+  m.mesh_version = s.mesh_version;
 }
 
 StepReport PoreFlow::solve_steady() { return impl_->solver->solve_steady(); }

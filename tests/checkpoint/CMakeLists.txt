@@ -4,3 +4,7 @@ cosim_add_test(NAME test_checkpoint_state
   SOURCES test_dem_state.cpp
   LIBS cosim::dem
   LABELS unit TIMEOUT 120)
+cosim_add_test(NAME test_checkpoint_fluid_state
+  SOURCES test_pore_flow_state.cpp
+  LIBS cosim::fluid
+  LABELS unit TIMEOUT 120)

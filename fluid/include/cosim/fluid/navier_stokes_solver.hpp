@@ -61,6 +61,19 @@ struct FlowState {
   std::vector<double> pressure;
 };
 
+/// Everything a next step of a NavierStokesSolver depends on besides its space, problem and options: for
+/// snapshots and checkpoints (fluid/include/cosim/fluid/pore_flow_state.hpp). Restored on a solver with the same
+/// space, boundary conditions and options, the next steps repeat the original ones to the bit (with
+/// FactorizationReuse off: a reused factorization is not part of it).
+struct SolverHistory {
+  std::vector<double> solution;             ///< global dofs, TaylorHoodSpace numbering (u, v at P2 nodes, p), SI
+  std::vector<Eigen::Vector2d> u_n, u_nm1;  ///< velocity at t_n and t_{n−1} at the P2 nodes, m/s
+  int steps = 0;                            ///< BDF history length: 0 (next step BDF1, u_n taken from solution), 1, 2
+  double dt_previous = 0;                   ///< t_n − t_{n−1}, s (variable-step BDF2)
+  double time = 0;                          ///< t_n, s
+  std::vector<double> last_residual, last_residual_true_stress;  ///< of the last solve (residual-based forces)
+};
+
 class NavierStokesSolver {
  public:
   /// Throws std::invalid_argument if a boundary marker of the mesh has no condition, or a condition names a
@@ -92,6 +105,9 @@ class NavierStokesSolver {
   const TaylorHoodSpace& space() const;
   const NavierStokesProblem& problem() const;
   FlowState state() const;
+  SolverHistory history() const;
+  /// Puts a history() back. Throws std::invalid_argument on sizes that do not match this space.
+  void restore_history(const SolverHistory& history);
   std::span<const double> solution() const;  ///< the global dof vector (TaylorHoodSpace numbering)
 
   /// Force and torque on the body bounded by `marker`, at the current state. The residual-based value uses the

@@ -37,6 +37,8 @@
 
 namespace cosim::fluid {
 
+struct PoreFlowState;  // pore_flow_state.hpp
+
 /// Boundary markers of the pore-space mesh: the box walls counter-clockwise from the origin, then one per core.
 struct PoreFlowMarkers {
   static constexpr int kFloor = 1;       ///< y = 0
@@ -111,6 +113,13 @@ class PoreFlow {
   /// for the motion).
   PoreFlowStep advance(double dt, std::span<const RigidPose> poses, std::span<const Eigen::Vector2d> velocities,
                        std::span<const double> angular_velocities, const WallVelocities& walls = {});
+
+  /// Everything the next step depends on (include pore_flow_state.hpp): mesh, fields, BDF history, poses.
+  PoreFlowState snapshot() const;
+  /// Puts a snapshot() back: the same advance() calls then repeat the original steps to the bit. The state must
+  /// come from a PoreFlow with this configuration. Throws std::invalid_argument on a state with another core
+  /// count or inconsistent sizes (naming the item); a rejected state leaves this PoreFlow unchanged.
+  void restore(const PoreFlowState& state);
 
   /// Hydrostatic or other initial state: the solver's steady solution for the current boundary data.
   StepReport solve_steady();
