@@ -12,4 +12,4 @@ tapping:   {walls: bottom, amplitude: 0.8, duration: 1.0e-3, period: 0.4, shape:
 particles: {from: ../prepared/wide.h5}
 output:    {file: wide-bottom-immersed.h5, interval: 1.0e-3, window: [0.198, 0.24], xdmf: false}
 fluid:     {density: 1000, viscosity: 1.0, core_ratio: 0.72, mesh_size: 2.0e-3, top: open}
-coupling:  {every: 10, forces: extrapolate}
+coupling:  {every: 10, forces: extrapolate, timeout: 600}   # a loaded machine: the first fluid step (mesh, factorization) can take minutes
