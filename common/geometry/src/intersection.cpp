@@ -39,18 +39,23 @@ void load(std::span<const Vec2> polygon, Buffer& out) {
   for (const Vec2& v : polygon) out.push_back({v, false});
 }
 
+// The round-off band of side(x) = cross(direction, x − origin): |side| below it counts as on the line (a few ulps
+// of the coordinates), so vertices of collinear edges are classified alike on both ends.
+double on_line_tolerance(const Vec2& origin, const Vec2& direction) {
+  const double direction_size = std::abs(direction.x()) + std::abs(direction.y());
+  return 16.0 * std::numeric_limits<double>::epsilon() * direction_size *
+         (std::abs(origin.x()) + std::abs(origin.y()) + direction_size);
+}
+
 // Keeps the part of `in` where side(x) = cross(direction, x − origin) ≥ 0 (left of the directed line).
-// Points on the line count as inside, so touching outlines give a zero-area polygon, removed later. "On the line"
-// means within the round-off of side(x) itself (a few ulps of the coordinates): vertices of collinear edges are
-// then classified alike on both ends, and an edge lying on both outlines keeps the clipped polygon's tag.
+// Points on the line (within on_line_tolerance) count as inside, so touching outlines give a zero-area polygon,
+// removed later; an edge lying on both outlines keeps the clipped polygon's tag.
 template <class Buffer>
 void clip_left_of(const Buffer& in, const Vec2& origin, const Vec2& direction, Buffer& out) {
   out.clear();
   const std::size_t n = in.size();
   if (n == 0) return;
-  const double direction_size = std::abs(direction.x()) + std::abs(direction.y());
-  const double on_line = 16.0 * std::numeric_limits<double>::epsilon() * direction_size *
-                         (std::abs(origin.x()) + std::abs(origin.y()) + direction_size);
+  const double on_line = on_line_tolerance(origin, direction);
   const auto side = [&](const Vec2& x) {
     const double d = cross(direction, x - origin);
     return std::abs(d) <= on_line ? 0.0 : d;
@@ -76,6 +81,24 @@ void clip_left_of(const Buffer& in, const Vec2& origin, const Vec2& direction, B
       out.push_back({cur.point + t * (next.point - cur.point), cur.edge_on_second});
     }
     d_cur = d_next;
+  }
+}
+
+// True when clip_left_of(in, origin, direction) would return `in` unchanged because every point of the box
+// [lo, hi] (the bounding box of `in`) lies strictly left of the line, beyond the round-off band. Only the box
+// corner with the smallest side(x) is tested: side is monotone in each coordinate and so is its floating-point
+// evaluation (rounding is monotone), so side(vertex) ≥ side(corner) > tolerance for every vertex.
+bool box_left_of(const Vec2& lo, const Vec2& hi, const Vec2& origin, const Vec2& direction) {
+  const Vec2 corner(direction.y() > 0.0 ? hi.x() : lo.x(), direction.x() > 0.0 ? lo.y() : hi.y());
+  return cross(direction, corner - origin) > on_line_tolerance(origin, direction);
+}
+
+template <class Buffer>
+void bounding_box_of(const Buffer& polygon, Vec2& lo, Vec2& hi) {
+  lo = hi = polygon[0].point;
+  for (std::size_t i = 1; i < polygon.size(); ++i) {
+    lo = lo.cwiseMin(polygon[i].point);
+    hi = hi.cwiseMax(polygon[i].point);
   }
 }
 
@@ -130,12 +153,19 @@ const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, 
   }
   Buffer* in = &first;
   Buffer* out = &second;
+  // Passes whose line leaves the working polygon's bounding box entirely inside are skipped (they would copy it
+  // unchanged): for a shallow contact only the one or two edges of b that cut a do any work.
+  if (in->empty()) return *in;
+  Vec2 lo, hi;
+  bounding_box_of(*in, lo, hi);
   for (std::size_t k = 0; k < m && !in->empty(); ++k) {
     const std::size_t j = (start + k) % m;
     const Vec2& p = b[j];
-    const Vec2& q = b[j + 1 < m ? j + 1 : 0];
-    clip_left_of(*in, p, q - p, *out);
+    const Vec2 direction = b[j + 1 < m ? j + 1 : 0] - p;
+    if (box_left_of(lo, hi, p, direction)) continue;
+    clip_left_of(*in, p, direction, *out);
     std::swap(in, out);
+    if (!in->empty()) bounding_box_of(*in, lo, hi);
   }
   return *in;
 }
