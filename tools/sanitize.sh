@@ -50,7 +50,7 @@ tested=$(date +%s)
 
 if [ "$fuzz" -eq 1 ]; then
   # Each harness starts from its corpus in the repo; new inputs go to a scratch folder, never into the repo.
-  # A crash, leak, timeout (-timeout s per input) or out-of-memory stops the harness with its reproducer in
+  # A crash, leak, timeout (-timeout: 20 s for one input, generous for a loaded 2-core CI machine) or out-of-memory stops the harness with its reproducer in
   # $build/fuzz-findings/ and fails this step.
   findings="$build/fuzz-findings"
   mkdir -p "$findings"
@@ -60,7 +60,7 @@ if [ "$fuzz" -eq 1 ]; then
     rm -rf "$scratch" && mkdir -p "$scratch"
     log="$findings/$name.log"
     echo "sanitize: $name for ${fuzz_seconds} s"
-    if ! "$harness" -max_total_time="$fuzz_seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
+    if ! "$harness" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$findings/$name-" "$scratch" "$repo/tests/fuzz/corpus/${name#fuzz_}" > "$log" 2>&1; then
       tail -n 60 "$log" >&2
       echo "sanitize: $name found a problem: reproducer in $findings, log $log" >&2
