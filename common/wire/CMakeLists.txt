@@ -8,6 +8,8 @@ add_library(cosim_wire STATIC
   src/codec.cpp
   src/channel.cpp
   src/solver_server.cpp
+  src/curve.cpp
+  src/zap_handler.cpp
   "${COSIM_PROTO_DIR}/cosim.proto")
 add_library(cosim::wire ALIAS cosim_wire)
 protobuf_generate(TARGET cosim_wire LANGUAGE cpp
@@ -17,7 +19,7 @@ target_include_directories(cosim_wire
   PRIVATE "${COSIM_PROTO_OUT}")
 target_link_libraries(cosim_wire
   PUBLIC Eigen3::Eigen
-  PRIVATE cppzmq protobuf::libprotobuf cosim::options)
+  PRIVATE cppzmq protobuf::libprotobuf cosim::scenario Threads::Threads cosim::options)
 
 # For tests that craft raw Envelopes (wrong counts, wrong versions): the generated header, nothing else.
 add_library(cosim_wire_proto INTERFACE)

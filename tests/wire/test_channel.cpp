@@ -1,6 +1,7 @@
 // The ZeroMQ transport: delivery in both directions, timeouts on a silent peer, size limits, garbage, and the
 // typed receive that turns a peer's ErrorReport into PeerFailed.
 #include "cosim/wire/channel.hpp"
+#include "cosim/wire/codec.hpp"
 #include "sample_messages.hpp"
 
 #include <gtest/gtest.h>
@@ -87,7 +88,31 @@ TEST(WireChannel, OversizeMessageIsDroppedNotDelivered) {
   auto solver = Channel::bind(ipc_endpoint("oversize"), "coupler", options);
   auto coupler = Channel::connect(solver.endpoint(), "solver", quick(1s));
   coupler.send(testing::sample_step_reply(200));  // about 12 kB
-  EXPECT_THROW(solver.receive(), PeerTimeout);
+  try {
+    solver.receive();
+    FAIL() << "an oversize message was delivered";
+  } catch (const PeerTimeout& e) {
+    EXPECT_NE(std::string(e.what()).find("no message from 'coupler'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WireChannel, TheSizeLimitIsTheConfiguredOne) {
+  const Message reply = testing::sample_step_reply(200);
+  const std::size_t bytes = encode(reply).size();
+  for (const std::size_t limit : {bytes, bytes + 1, std::size_t{1} << 20}) {  // a message of exactly the limit passes
+    auto options = quick(2s);
+    options.max_message_bytes = limit;
+    auto solver = Channel::bind(ipc_endpoint("limit"), "coupler", options);
+    auto coupler = Channel::connect(solver.endpoint(), "solver", quick(1s));
+    coupler.send(reply);
+    EXPECT_TRUE(solver.receive() == reply) << "limit " << limit << " for " << bytes << " bytes";
+  }
+  auto options = quick(500ms);
+  options.max_message_bytes = bytes - 1;
+  auto solver = Channel::bind(ipc_endpoint("limit"), "coupler", options);
+  auto coupler = Channel::connect(solver.endpoint(), "solver", quick(1s));
+  coupler.send(reply);
+  EXPECT_THROW(solver.receive(), PeerTimeout) << "limit " << bytes - 1 << " for " << bytes << " bytes";
 }
 
 TEST(WireChannel, GarbageFromThePeerIsAWireErrorNamingIt) {

@@ -1,6 +1,9 @@
 // ZeroMQ endpoint parsing: ipc://<path>, tcp://<host>:<port>, inproc://<name>.
 #include "cosim/scenario/endpoint.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+
 #include <charconv>
 #include <stdexcept>
 #include <string>
@@ -57,6 +60,21 @@ Endpoint parse_endpoint(std::string_view uri) {
   endpoint.address = std::string(host);
   endpoint.port = port;
   return endpoint;
+}
+
+bool is_local(const Endpoint& endpoint) {
+  if (endpoint.transport != EndpointTransport::tcp) return true;  // Unix socket or in-process
+  std::string host = endpoint.address;
+  if (host == "localhost") return true;
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
+    in6_addr v6{};
+    if (::inet_pton(AF_INET6, host.substr(1, host.size() - 2).c_str(), &v6) != 1) return false;
+    if (IN6_IS_ADDR_LOOPBACK(&v6)) return true;
+    return IN6_IS_ADDR_V4MAPPED(&v6) && v6.s6_addr[12] == 127;  // ::ffff:127.x.y.z
+  }
+  in_addr v4{};
+  if (::inet_pton(AF_INET, host.c_str(), &v4) != 1) return false;  // a host or interface name: not provably local
+  return (ntohl(v4.s_addr) >> 24) == 127;
 }
 
 }  // namespace cosim::scenario

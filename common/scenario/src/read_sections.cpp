@@ -170,18 +170,36 @@ Endpoint read_endpoint(const Value& value) {
   }
 }
 
-Coupling read_coupling(const Value* value) {
+/// A path written in the scenario is relative to the scenario file's folder, one given with --set to the
+/// current directory (as particles.from).
+std::filesystem::path read_path(const Value& value, const ReadContext& context) {
+  const std::filesystem::path written(value.string());
+  if (written.empty()) value.fail("the path is empty");
+  const std::filesystem::path base = value.from_override() ? std::filesystem::current_path() : context.scenario_folder;
+  return (written.is_relative() ? base / written : written).lexically_normal();
+}
+
+Coupling read_coupling(const Value* value, const ReadContext& context) {
   Coupling coupling;
   if (value == nullptr) return coupling;
   static constexpr std::string_view kKeys[] = {
-      "every",          "forces",           "timeout",      "fluid_solver",  "drag_coefficient",
-      "dem_executable", "fluid_executable", "dem_endpoint", "fluid_endpoint"};
+      "every",          "forces",           "scheme",       "tolerance",     "max_iterations",
+      "timeout",      "fluid_solver",  "drag_coefficient",
+      "dem_executable", "fluid_executable", "dem_endpoint", "fluid_endpoint", "curve_keys", "max_message_bytes"};
   const Map map = value->map(kKeys);
   if (const auto every = map.find("every")) coupling.every = read_int_at_least(*every, 1);
   if (const auto forces = map.find("forces")) {
     coupling.forces = read_choice<CouplingForces>(
         *forces, {{"hold", CouplingForces::hold}, {"extrapolate", CouplingForces::extrapolate}});
   }
+  if (const auto scheme = map.find("scheme")) {
+    coupling.scheme = read_choice<CouplingScheme>(
+        *scheme, {{"explicit", CouplingScheme::explicit_staggered}, {"implicit", CouplingScheme::implicit_iterated}});
+  }
+  if (const auto tolerance = map.find("tolerance"))
+    coupling.tolerance = read_in_interval(*tolerance, 0.0, false, 1.0, false);
+  if (const auto iterations = map.find("max_iterations"))
+    coupling.max_iterations = read_int_at_least(*iterations, 1);
   if (const auto timeout = map.find("timeout")) coupling.timeout = read_positive(*timeout);
   if (const auto solver = map.find("fluid_solver")) {
     coupling.fluid_solver =
@@ -190,8 +208,24 @@ Coupling read_coupling(const Value* value) {
   if (const auto drag = map.find("drag_coefficient")) coupling.drag_coefficient = read_non_negative(*drag);
   if (const auto dem = map.find("dem_executable")) coupling.dem_executable = dem->string();
   if (const auto fluid = map.find("fluid_executable")) coupling.fluid_executable = fluid->string();
-  if (const auto dem = map.find("dem_endpoint")) coupling.dem_endpoint = read_endpoint(*dem);
-  if (const auto fluid = map.find("fluid_endpoint")) coupling.fluid_endpoint = read_endpoint(*fluid);
+  if (const auto keys = map.find("curve_keys")) coupling.curve_keys = read_path(*keys, context);
+  if (const auto limit = map.find("max_message_bytes")) {
+    const std::int64_t bytes = limit->integer();
+    if (bytes < 4096 || bytes > std::numeric_limits<std::int32_t>::max())
+      limit->fail("must be an integer in [4096, 2147483647] (bytes), got " + limit->text());
+    coupling.max_message_bytes = bytes;
+  }
+  // Security: an endpoint reachable from the network needs CURVE keys (docs/reliability.md, "Security").
+  const auto read_local_endpoint = [&](const Value& value) {
+    Endpoint endpoint = read_endpoint(value);
+    if (!coupling.curve_keys && !is_local(endpoint))
+      value.fail(endpoint.uri + " is reachable from the network; without CURVE keys only ipc:// and tcp on "
+                 "127.0.0.0/8, [::1] or localhost are allowed: set coupling.curve_keys (a folder made by "
+                 "`coupler keygen`)");
+    return endpoint;
+  };
+  if (const auto dem = map.find("dem_endpoint")) coupling.dem_endpoint = read_local_endpoint(*dem);
+  if (const auto fluid = map.find("fluid_endpoint")) coupling.fluid_endpoint = read_local_endpoint(*fluid);
   return coupling;
 }
 
@@ -241,7 +275,7 @@ Scenario read_scenario(const Value& root, const ReadContext& context) {
   scenario.output = read_output(output ? &*output : nullptr, context);
   if (const auto fluid = map.find("fluid")) scenario.fluid = read_fluid(*fluid);
   const auto coupling = map.find("coupling");
-  scenario.coupling = read_coupling(coupling ? &*coupling : nullptr);
+  scenario.coupling = read_coupling(coupling ? &*coupling : nullptr, context);
   if (const auto holes = map.find("holes")) scenario.holes = read_particle_list(*holes);
   return scenario;
 }

@@ -100,6 +100,9 @@ void write_coupling(YAML::Emitter& out, const Coupling& coupling) {
   out << YAML::Key << "coupling" << YAML::Value << YAML::BeginMap;
   write_text(out, "every", std::to_string(coupling.every));
   write_text(out, "forces", to_string(coupling.forces));
+  write_text(out, "scheme", to_string(coupling.scheme));
+  write_number(out, "tolerance", coupling.tolerance);
+  write_text(out, "max_iterations", std::to_string(coupling.max_iterations));
   write_number(out, "timeout", coupling.timeout);
   write_text(out, "fluid_solver", to_string(coupling.fluid_solver));
   write_number(out, "drag_coefficient", coupling.drag_coefficient);
@@ -107,6 +110,8 @@ void write_coupling(YAML::Emitter& out, const Coupling& coupling) {
   if (coupling.fluid_executable) write_quoted(out, "fluid_executable", *coupling.fluid_executable);
   if (coupling.dem_endpoint) write_quoted(out, "dem_endpoint", coupling.dem_endpoint->uri);
   if (coupling.fluid_endpoint) write_quoted(out, "fluid_endpoint", coupling.fluid_endpoint->uri);
+  if (coupling.curve_keys) write_quoted(out, "curve_keys", coupling.curve_keys->string());
+  write_text(out, "max_message_bytes", std::to_string(coupling.max_message_bytes));
   out << YAML::EndMap;
 }
 

@@ -5,6 +5,7 @@
 #include "cosim/wire/errors.hpp"
 #include "cosim.pb.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -164,6 +165,9 @@ struct Encoder {
     put(m.walls, p->mutable_walls());
     put(m.states, p->mutable_states());
     put(m.loads, p->mutable_loads());
+    p->set_repeat(m.repeat);
+    p->set_substeps(m.substeps);
+    put(m.load_slopes, p->mutable_load_slopes());
   }
   void operator()(const StepReply& m) {
     auto* p = env.mutable_step_reply();
@@ -339,6 +343,11 @@ StepRequest get(const pb::StepRequest& p, const Checker& check) {
   m.walls = get(p.walls(), check);
   m.states = get(p.states(), check, "states");
   m.loads = get(p.loads(), check, "loads");
+  m.repeat = p.repeat();
+  m.substeps = std::max<std::uint32_t>(1, p.substeps());
+  m.load_slopes = get(p.load_slopes(), check, "load_slopes");
+  if (!m.load_slopes.empty())
+    check.same_size(static_cast<int>(m.load_slopes.size()), static_cast<int>(m.loads.size()), "load_slopes", "loads");
   return m;
 }
 

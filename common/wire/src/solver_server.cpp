@@ -10,11 +10,11 @@
 namespace cosim::wire {
 
 Ready SolverBackend::accept_setup(const Setup&) {
-  throw std::runtime_error("this solver takes no Setup from the coupler");
+  throw InvalidRequest("this solver takes no Setup from the coupler");
 }
 
 FluidFrame SolverBackend::frame(const FrameRequest&) {
-  throw std::runtime_error("this solver provides no fluid fields");
+  throw InvalidRequest("this solver provides no fluid fields");
 }
 
 namespace {
@@ -30,21 +30,76 @@ std::optional<std::uint64_t> step_of(const Message& m) {
   return std::nullopt;
 }
 
-}  // namespace
-
-int serve(const std::string& endpoint, SolverBackend& backend, const ServeOptions& options) {
+/// The channel options of a solver: timeouts, size limit, and CURVE from the key files (bad input if wrong).
+ChannelOptions channel_options_for(const ServeOptions& options) {
   ChannelOptions channel_options;
   channel_options.receive_timeout = options.idle_timeout;
   channel_options.poll_interval = std::chrono::milliseconds(200);
+  channel_options.max_message_bytes = options.max_message_bytes;
+  channel_options.curve_setting = "--curve-secret FILE and --curve-allow FILE|DIR";
   if (options.parent_pid > 0) {
     const pid_t parent = static_cast<pid_t>(options.parent_pid);
     channel_options.while_waiting = [parent] {
       if (::kill(parent, 0) != 0) throw ParentGone("the coupler (pid " + std::to_string(parent) + ") is gone");
     };
   }
+  if (options.curve_secret.empty() != options.curve_allow.empty())
+    throw WireError(options.curve_secret.empty()
+                        ? "--curve-allow needs --curve-secret (this solver's own .key_secret file)"
+                        : "--curve-secret needs --curve-allow (the coupler's .key file, or a folder of them): a "
+                          "CURVE server admits only the clients it knows");
+  if (!options.curve_secret.empty()) {
+    CurveOptions curve;
+    curve.own = read_curve_secret_key(options.curve_secret);
+    curve.allowed_clients = read_curve_allow_list(options.curve_allow);
+    channel_options.curve = std::move(curve);
+  }
+  return channel_options;
+}
+
+/// Applies one request; returns false after Shutdown. Throws InvalidRequest for a request refused unapplied.
+bool answer(Channel& channel, SolverBackend& backend, Message& request, std::uint64_t& next_step) {
+  if (auto* step = std::get_if<StepRequest>(&request)) {
+    if (step->step != next_step)
+      throw InvalidRequest("StepRequest for step " + std::to_string(step->step) + ", expected step " +
+                           std::to_string(next_step));
+    channel.send(backend.step(*step));
+    ++next_step;
+  } else if (auto* setup = std::get_if<Setup>(&request)) {
+    channel.send(backend.accept_setup(*setup));
+  } else if (auto* frame = std::get_if<FrameRequest>(&request)) {
+    channel.send(backend.frame(*frame));
+  } else if (std::holds_alternative<Shutdown>(request)) {
+    channel.send(Shutdown{"acknowledged"});
+    return false;
+  } else {
+    throw InvalidRequest("unexpected " + std::string(message_name(request)) + " from the coupler");
+  }
+  return true;
+}
+
+/// Reports a refused message to the coupler (if it still listens) and on stderr; the solver keeps serving.
+void reject(Channel& channel, const std::string& what, std::optional<std::uint64_t> step) {
+  std::fprintf(stderr, "serve: rejected (not applied): %s\n", what.c_str());
+  channel.send(ErrorReport{"rejected, not applied: " + what, step.has_value(), step.value_or(0)});
+}
+
+}  // namespace
+
+int serve(const std::string& endpoint, SolverBackend& backend, const ServeOptions& options) {
+  ChannelOptions channel_options;
+  try {
+    channel_options = channel_options_for(options);
+  } catch (const std::exception& e) {  // key files, named in the message
+    std::fprintf(stderr, "serve: %s\n", e.what());
+    return kServeBadInput;
+  }
   std::optional<Channel> channel;
   try {
-    channel.emplace(Channel::bind(endpoint, "coupler", channel_options));
+    channel.emplace(Channel::bind(endpoint, "coupler", std::move(channel_options)));
+  } catch (const InsecureEndpoint& e) {
+    std::fprintf(stderr, "serve: %s\n", e.what());
+    return kServeBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "serve: %s\n", e.what());
     return 1;
@@ -52,32 +107,37 @@ int serve(const std::string& endpoint, SolverBackend& backend, const ServeOption
 
   std::optional<std::uint64_t> current_step;
   std::uint64_t next_step = 0;  // StepRequests come in order 0, 1, 2, ...
+  bool started = false;
   try {
-    const auto hello = channel->receive_as<Hello>();
-    auto started = backend.start(hello);
-    channel->send(started.handshake);
-    if (started.setup) channel->send(*started.setup);
     for (;;) {
-      Message request = channel->receive();
+      Message request;
+      try {
+        request = channel->receive();
+      } catch (const PeerTimeout&) {
+        throw;
+      } catch (const WireError& e) {  // did not decode or validate: never applied
+        reject(*channel, e.what(), std::nullopt);
+        continue;
+      }
       current_step = step_of(request);
-      if (auto* step = std::get_if<StepRequest>(&request)) {
-        if (step->step != next_step)
-          throw WireError("StepRequest for step " + std::to_string(step->step) + ", expected step " +
-                          std::to_string(next_step));
-        channel->send(backend.step(*step));
-        ++next_step;
-      } else if (auto* setup = std::get_if<Setup>(&request)) {
-        channel->send(backend.accept_setup(*setup));
-      } else if (auto* frame = std::get_if<FrameRequest>(&request)) {
-        channel->send(backend.frame(*frame));
-      } else if (std::holds_alternative<Shutdown>(request)) {
-        channel->send(Shutdown{"acknowledged"});
-        return 0;
-      } else if (auto* error = std::get_if<ErrorReport>(&request)) {
+      if (auto* error = std::get_if<ErrorReport>(&request)) {
         std::fprintf(stderr, "serve: the coupler stopped: %s\n", error->message.c_str());
         return 1;
-      } else {
-        throw WireError("unexpected " + std::string(message_name(request)) + " from the coupler");
+      }
+      try {
+        if (!started) {
+          const auto* hello = std::get_if<Hello>(&request);
+          if (!hello)
+            throw InvalidRequest("expected Hello first, got " + std::string(message_name(request)));
+          auto start = backend.start(*hello);
+          started = true;
+          channel->send(start.handshake);
+          if (start.setup) channel->send(*start.setup);
+        } else if (!answer(*channel, backend, request, next_step)) {
+          return 0;
+        }
+      } catch (const InvalidRequest& e) {
+        reject(*channel, std::string(message_name(request)) + " from 'coupler': " + e.what(), current_step);
       }
     }
   } catch (const ParentGone& e) {

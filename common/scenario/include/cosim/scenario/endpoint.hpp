@@ -12,4 +12,10 @@ namespace cosim::scenario {
 /// @throws std::invalid_argument whose what() says what is wrong and what was expected.
 Endpoint parse_endpoint(std::string_view uri);
 
+/// Whether `endpoint` can only be reached from this host: ipc:// and inproc://, and tcp:// on a loopback
+/// address (127.0.0.0/8, ::1 and its IPv4-mapped form, or the name "localhost"). Everything else — "*",
+/// 0.0.0.0, [::], any other address, host or interface name — is reachable from the network, and the wire
+/// refuses it without CURVE keys (docs/reliability.md, "Security").
+bool is_local(const Endpoint& endpoint);
+
 }  // namespace cosim::scenario

@@ -175,6 +175,8 @@ struct Fluid {
 };
 
 enum class CouplingForces { hold, extrapolate };  ///< YAML: hold | extrapolate
+/// YAML: explicit (staggered, one solve of each per step) | implicit (sub-iterations to the coupled fixed point)
+enum class CouplingScheme { explicit_staggered, implicit_iterated };
 enum class FluidSolver { fem, drag_law };         ///< YAML: fem | drag-law
 enum class EndpointTransport { ipc, tcp, inproc };
 
@@ -191,6 +193,11 @@ struct Endpoint {
 struct Coupling {
   int every = 1;                                 ///< fluid solve every this many DEM steps (>= 1, default 1)
   CouplingForces forces = CouplingForces::hold;  ///< fluid forces between solves: held or linearly extrapolated
+  /// explicit: one fluid and one DEM solve per coupled step; implicit: Aitken-relaxed sub-iterations of both until
+  /// the loads agree to `tolerance` (docs/coupling.md)
+  CouplingScheme scheme = CouplingScheme::explicit_staggered;
+  double tolerance = 1e-6;  ///< implicit: relative load residual of a converged step ((0, 1), default 1e-6)
+  int max_iterations = 50;  ///< implicit: sub-iterations allowed per step (>= 1, default 50)
   double timeout = 30.0;                         ///< peer receive timeout, s (> 0, default 30)
   FluidSolver fluid_solver = FluidSolver::fem;   ///< fem: the FEM fluid process; drag-law: the coupler's drag law
   double drag_coefficient = 0.0;  ///< linear drag F = -c v used by drag-law, N s/m^2 per m depth (>= 0, default 0)
@@ -198,6 +205,13 @@ struct Coupling {
   std::optional<std::string> fluid_executable;  ///< absent: `fluid` next to the coupler
   std::optional<Endpoint> dem_endpoint;         ///< absent: chosen by the coupler
   std::optional<Endpoint> fluid_endpoint;       ///< absent: chosen by the coupler
+  /// Folder of CURVE key files (`coupler keygen`): coupler.key_secret, dem.key, fluid.key, and for solvers the
+  /// coupler starts itself dem.key_secret, fluid.key_secret (docs/reliability.md, "Security"). Absolute,
+  /// resolved like particles.from; its files are read when the run starts. Absent: no CURVE, and endpoints
+  /// must be local (ipc://, tcp on 127.0.0.0/8, [::1], localhost).
+  std::optional<std::filesystem::path> curve_keys;
+  /// Largest message either side accepts, bytes ([4096, 2^31 - 1], default 64 MiB); larger ones are dropped.
+  std::int64_t max_message_bytes = std::int64_t{64} << 20;
   bool operator==(const Coupling&) const = default;
 };
 
@@ -231,6 +245,7 @@ std::string_view to_string(PulseShape value);
 std::string_view to_string(FluidTop value);
 std::string_view to_string(FluidScheme value);
 std::string_view to_string(CouplingForces value);
+std::string_view to_string(CouplingScheme value);
 std::string_view to_string(FluidSolver value);
 std::string_view to_string(EndpointTransport value);
 

@@ -2,9 +2,17 @@
 // after a lost reply); the solver binds its endpoint, the coupler connects. Every receive has a timeout, so a
 // silent or dead peer becomes a PeerTimeout naming the peer; every received message is decoded and validated
 // (codec.hpp). Endpoints: ipc://path or tcp://host:port (tcp://127.0.0.1:* binds a free port).
+//
+// Security (docs/reliability.md, "Security"): without CURVE keys a channel binds or connects only endpoints
+// reachable from this host alone (ipc://, inproc://, tcp on 127.0.0.0/8, [::1], localhost); anything else is
+// refused up front (InsecureEndpoint). With ChannelOptions::curve the bound side is the CURVE server and admits
+// only the clients of its allow-list (a ZAP handler in the channel's own context); the connecting side must know
+// the server's public key. A failed handshake is reported at once by the connecting side (AuthenticationFailed,
+// naming the peer), not after the receive timeout.
 #pragma once
 
 #include "cosim/wire/codec.hpp"
+#include "cosim/wire/curve.hpp"
 #include "cosim/wire/errors.hpp"
 #include "cosim/wire/messages.hpp"
 
@@ -12,6 +20,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace cosim::wire {
@@ -24,13 +33,24 @@ struct ChannelOptions {
   /// coupler uses it to notice a child process that exited, or Ctrl-C).
   std::function<void()> while_waiting;
   std::chrono::milliseconds poll_interval{50};
+  /// CURVE keys (curve.hpp); absent: plain ZMTP, allowed on local endpoints only (see above).
+  std::optional<CurveOptions> curve;
+  /// The setting that gives this channel CURVE keys, named when a non-local endpoint is refused without them
+  /// (e.g. "coupling.curve.keys", "--curve-secret and --curve-allow").
+  std::string curve_setting = "CURVE keys (ChannelOptions::curve)";
 };
+
+/// Whether a ZeroMQ endpoint string is reachable from this host only (scenario::is_local; a tcp port may be
+/// "*"). Anything the wire cannot classify counts as not local.
+bool is_local_endpoint(const std::string& endpoint);
 
 class Channel {
  public:
   /// Binds `endpoint` (solver side). `peer` is the name used in errors ("coupler").
+  /// @throws InsecureEndpoint (a non-local endpoint without curve), WireError (CURVE unavailable, bind failed).
   static Channel bind(const std::string& endpoint, std::string peer, ChannelOptions options = {});
   /// Connects to `endpoint` (coupler side). The peer may start later: messages queue until it binds.
+  /// @throws InsecureEndpoint, WireError as bind().
   static Channel connect(const std::string& endpoint, std::string peer, ChannelOptions options = {});
 
   Channel(Channel&&) noexcept;
@@ -43,7 +63,8 @@ class Channel {
   void send(const Message& message);
 
   /// Waits up to receive_timeout for one message and decodes it.
-  /// @throws PeerTimeout naming the peer; WireError if the message is invalid.
+  /// @throws PeerTimeout naming the peer; AuthenticationFailed (connecting side) when the security handshake
+  ///         failed; WireError if the message is invalid.
   Message receive();
 
   /// receive(), then requires type T. An ErrorReport from the peer throws PeerFailed with its message;

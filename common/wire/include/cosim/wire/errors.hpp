@@ -24,4 +24,17 @@ class PeerFailed : public WireError {
   using WireError::WireError;
 };
 
+/// The security handshake with the peer failed: it refused this side's CURVE key (not in its allow-list), or the
+/// peer could not prove the server key given here, or the two sides use different mechanisms (one without CURVE).
+class AuthenticationFailed : public WireError {
+ public:
+  using WireError::WireError;
+};
+
+/// Refused before any socket exists: a tcp endpoint reachable from the network without CURVE keys.
+class InsecureEndpoint : public WireError {
+ public:
+  using WireError::WireError;
+};
+
 }  // namespace cosim::wire

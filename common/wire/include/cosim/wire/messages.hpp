@@ -124,6 +124,9 @@ struct StepRequest {
   std::vector<WallVelocity> walls;
   std::vector<ParticleState> states;  ///< to the fluid: states at time + dt
   std::vector<Load> loads;            ///< to the DEM: fluid loads to apply (empty when dry)
+  bool repeat = false;                ///< redo the last step from the state before it (implicit coupling)
+  std::uint32_t substeps = 1;         ///< to the DEM: DEM steps of dt in this request (>= 1)
+  std::vector<Load> load_slopes;      ///< to the DEM: d(loads)/dt within the request (empty: held), per s
   friend bool operator==(const StepRequest&, const StepRequest&) = default;
 };
 

@@ -8,17 +8,35 @@
 //   <- StepRequest      -> StepReply          (repeated)
 //   <- FrameRequest     -> FluidFrame         (when the coupler writes an output frame; fluids only)
 //   <- Shutdown         -> Shutdown           (then serve() returns 0)
-// An exception thrown by the backend is sent to the coupler as an ErrorReport (with the step, if any) and
-// serve() returns 1; so the coupler can name what went wrong.
+// A request that is rejected — it does not decode or validate (codec.hpp), comes out of order, or the backend
+// throws InvalidRequest before applying anything — is answered with an ErrorReport naming the message and the
+// problem and is NOT applied: the solver keeps serving, and the next valid request is answered exactly as if the
+// bad one had never come (the coupler, on that ErrorReport, ends the run). Any other exception thrown by the
+// backend (a blow-up, a failed solve: the state is spoiled) is sent as an ErrorReport (with the step, if any)
+// and serve() returns 1; so the coupler can name what went wrong. An ErrorReport from the coupler ends the run
+// (returns 1).
 #pragma once
 
 #include "cosim/wire/messages.hpp"
 
+#include "cosim/wire/codec.hpp"
+
 #include <chrono>
+#include <cstddef>
+#include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cosim::wire {
+
+/// Thrown by a backend for a request it refuses before changing any state (wrong counts, wrong dt, a request
+/// before its set-up): serve() reports it and keeps serving.
+class InvalidRequest : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// What a solver executable implements. Every method may throw std::exception to report a failure.
 class SolverBackend {
@@ -45,10 +63,20 @@ struct ServeOptions {
   std::chrono::milliseconds idle_timeout{std::chrono::minutes(10)};
   /// Process id of the coupler that spawned this solver (0: none). The solver exits when it is gone.
   long parent_pid = 0;
+  /// Largest message accepted from the coupler, bytes (`--max-message-bytes`); larger ones are dropped.
+  std::size_t max_message_bytes = kDefaultMaxMessageBytes;
+  /// CURVE (`--curve-secret FILE --curve-allow FILE|DIR...`): this solver's .key_secret and the public keys of
+  /// the couplers it admits (curve.hpp). Both or neither; neither: plain ZMTP, local endpoints only.
+  std::filesystem::path curve_secret;
+  std::vector<std::filesystem::path> curve_allow;
 };
 
+/// Exit code of serve() for bad input (unreadable key files, a non-local endpoint without keys): nothing served.
+inline constexpr int kServeBadInput = 2;
+
 /// Serves `backend` on `endpoint` until Shutdown (returns 0) or a failure (returns 1, after reporting it to
-/// the coupler when the channel still works, and logging it on stderr).
+/// the coupler when the channel still works, and logging it on stderr). Returns kServeBadInput, having bound
+/// nothing, when the key files are wrong or the endpoint needs CURVE keys that were not given.
 int serve(const std::string& endpoint, SolverBackend& backend, const ServeOptions& options = {});
 
 }  // namespace cosim::wire
