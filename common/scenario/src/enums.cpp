@@ -32,6 +32,9 @@ std::string_view to_string(FluidScheme value) {
 std::string_view to_string(CouplingForces value) {
   return value == CouplingForces::hold ? "hold" : "extrapolate";
 }
+std::string_view to_string(CouplingScheme value) {
+  return value == CouplingScheme::explicit_staggered ? "explicit" : "implicit";
+}
 std::string_view to_string(FluidSolver value) {
   return value == FluidSolver::fem ? "fem" : "drag-law";
 }
