@@ -56,9 +56,12 @@ def shock_front(fronts: dict, path, arrivals: dict | None = None):
     plt.close(fig)
 
 
-def pulse_acceleration(accels: dict, g: float, path):
-    """Fig. 7: acceleration of a lowest-layer particle during a pulse, in units of g."""
+def pulse_acceleration(accels: dict, g: float, path, wall=None):
+    """Fig. 7: acceleration of a lowest-layer particle during a pulse, in units of g; `wall` = (t, a) of the
+    wall's (dummy) surface velocity's derivative, the "intensity of the original pulse", dashed."""
     fig, ax = plt.subplots(figsize=(6, 4))
+    if wall is not None:
+        ax.plot(wall[0] * 1e3, wall[1] / g, "k--", lw=1, label="wall (dummy) velocity, d/dt")
     for label, acc in accels.items():
         ax.plot(acc.times * 1e3, acc.accel_y / g, lw=1,
                 label=f"{label}: Γ̄={acc.gamma_mean:.1f}, Γmax={acc.gamma_max:.1f}")
