@@ -5,7 +5,7 @@
 
 namespace cosim::dem {
 
-void CellList::build(std::span<const Eigen::Vector2d> centres, double max_radius) {
+void CellList::build(std::span<const Eigen::Vector2d> centres, double max_radius, double skin) {
   const std::size_t n = centres.size();
   Eigen::Vector2d lo = centres.empty() ? Eigen::Vector2d::Zero() : centres[0];
   Eigen::Vector2d hi = lo;
@@ -13,7 +13,7 @@ void CellList::build(std::span<const Eigen::Vector2d> centres, double max_radius
     lo = lo.cwiseMin(c);
     hi = hi.cwiseMax(c);
   }
-  double cell = 2.0 * max_radius;
+  double cell = 2.0 * max_radius + skin;
   // Cap the grid at ~4 cells per particle (a few particles flung far away must not make it huge).
   const Eigen::Vector2d extent = hi - lo;
   const double max_cells = 4.0 * static_cast<double>(n) + 16.0;
@@ -55,6 +55,36 @@ void CellList::gather_above(std::int32_t i, std::vector<std::int32_t>& out) cons
     for (; b > 0 && out[b - 1] > v; --b) out[b] = out[b - 1];
     out[b] = v;
   }
+}
+
+void NeighbourList::update(std::span<const Eigen::Vector2d> centres, std::span<const double> radii, double skin) {
+  const std::size_t n = centres.size();
+  bool stale = build_count_ == 0 || built_at_.size() != n || skin != skin_;
+  // Moved by skin/2 or more (or a non-finite centre, which the comparison also catches): rebuild.
+  const double limit = 0.25 * skin * skin;
+  for (std::size_t i = 0; i < n && !stale; ++i) stale = !((centres[i] - built_at_[i]).squaredNorm() < limit);
+  if (stale) build(centres, radii, skin);
+}
+
+void NeighbourList::build(std::span<const Eigen::Vector2d> centres, std::span<const double> radii, double skin) {
+  const std::size_t n = centres.size();
+  skin_ = skin;
+  built_at_.assign(centres.begin(), centres.end());
+  double max_radius = 0.0;
+  for (double r : radii) max_radius = std::max(max_radius, r);
+  cells_.build(centres, max_radius, skin);
+  start_.assign(1, 0);
+  start_.reserve(n + 1);
+  neighbour_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto index = static_cast<std::int32_t>(i);
+    cells_.for_each_candidate_above(index, [&](std::int32_t j) {
+      const double reach = radii[i] + radii[j] + skin;
+      if ((centres[j] - centres[i]).squaredNorm() < reach * reach) neighbour_.push_back(j);
+    });
+    start_.push_back(static_cast<std::int32_t>(neighbour_.size()));
+  }
+  ++build_count_;
 }
 
 }  // namespace cosim::dem

@@ -11,6 +11,9 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// An overlap above this fraction of a particle's area is far outside the model's validity (blow-up).
 constexpr double kMaxOverlapFraction = 0.25;
+/// Verlet-list skin as a fraction of the largest bounding radius: the list is rebuilt when a centre has moved by
+/// half of it. Larger means fewer rebuilds but more candidate pairs per step; it does not change any result.
+constexpr double kSkinFraction = 0.2;
 
 std::uint64_t pair_key(std::int32_t first, std::int32_t second) {
   return (static_cast<std::uint64_t>(first) << 32) | static_cast<std::uint32_t>(second);
@@ -134,7 +137,7 @@ void Simulation::evaluate_forces(double t, bool initial) {
   contacts_.clear();
   next_history_.clear();
   history_cursor_ = 0;
-  cells_.build(position_, max_radius_);
+  neighbours_.update(position_, radius_, kSkinFraction * max_radius_);
   const WallVelocities walls = wall_velocities(t);
   // The initial evaluation only records the state: no spring increment and no geometric dA/dt.
   const double dt_spring = initial ? 0.0 : dt_;
@@ -150,7 +153,7 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
   const Material& mat = params_.material;
   const Vec2 xi = position_[i];
   const double ri = radius_[i];
-  cells_.for_each_candidate_above(i, [&](std::int32_t j) {
+  neighbours_.for_each_candidate_above(i, [&](std::int32_t j) {
     const Vec2 d = position_[j] - xi;
     const double reach = ri + radius_[j];
     if (d.squaredNorm() >= reach * reach) return;

@@ -2,7 +2,7 @@
 // The polygonal DEM of the paper's Sec. 2: rigid convex polygons with area-overlap contacts (eqs. (1)–(4)),
 // box walls with tapping (Sec. 6), Gear BDF2 predictor–corrector time stepping (gear.hpp).
 //
-// One step: predict every body (gear.hpp) → world outlines → neighbour search (cell list) → contact forces at
+// One step: predict every body (gear.hpp) → world outlines → neighbour search (Verlet list) → contact forces at
 // the predicted state (particle pairs, then walls) + gravity + external loads → correct → blow-up check.
 // The per-contact history (previous overlap area for dA/dt, tangential spring) is a vector sorted by the pair
 // key, rebuilt every step from the live contacts by a merge with the previous one; an opened contact is dropped.
@@ -135,7 +135,7 @@ class Simulation {
   std::vector<Vec2> external_force_;
   std::vector<double> external_torque_;
 
-  CellList cells_;
+  NeighbourList neighbours_;
   std::vector<ContactHistory> history_, next_history_;
   std::size_t history_cursor_ = 0;
   std::vector<Contact> contacts_;
