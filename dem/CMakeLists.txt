@@ -7,6 +7,7 @@ add_library(cosim_dem
   src/neighbour_search.cpp
   src/simulation.cpp
   src/simulation_state.cpp
+  src/checkpoint.cpp
   src/generation.cpp
   src/from_scenario.cpp
   src/recording.cpp

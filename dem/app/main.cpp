@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   CLI::App* run = app.add_subcommand("run", "run a scenario and write its HDF5 run file");
   add_common_options(*run, run_options);
+  run->add_option("--checkpoint", run_options.checkpoint,
+                  "checkpoint file, written every --checkpoint-every s, on SIGINT/SIGTERM and at the end");
+  run->add_option("--checkpoint-every", run_options.checkpoint_every, "simulated seconds between checkpoints");
+  run->add_option("--restart", run_options.restart, "continue from this checkpoint file (write to a new --out)");
   run->callback([&] { exit_code = cosim::dem::run_command(run_options); });
   CLI::App* prepare = app.add_subcommand("prepare", "generate and settle a packing (paper Sec. 5.1)");
   add_common_options(*prepare, prepare_options);

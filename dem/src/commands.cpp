@@ -1,7 +1,9 @@
 #include "cosim/dem/commands.hpp"
 
+#include "cosim/dem/checkpoint.hpp"
 #include "cosim/dem/from_scenario.hpp"
 #include "cosim/dem/recording.hpp"
+#include "cosim/output/checkpoint_signals.hpp"
 #include "cosim/output/logging.hpp"
 #include "cosim/output/summary.hpp"
 #include "cosim/scenario/loader.hpp"
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 namespace cosim::dem {
 namespace {
@@ -53,11 +56,32 @@ double settle_max_time(const scenario::Scenario& s) {
 
 int execute(const CommandOptions& options, bool prepare) {
   output::setup_logging("dem", output::parse_log_level(options.log_level));
+  // With checkpoints, SIGINT/SIGTERM become a question the time loop asks from here on (StopSignals).
+  std::optional<output::StopSignals> signals;
+  if (options.checkpoint && !prepare) signals.emplace();
   Prepared input;
   std::optional<Simulation> sim;
+  std::optional<DemCheckpoint> restart;
   try {
+    if (prepare && (options.restart || options.checkpoint))
+      throw std::invalid_argument("dem prepare: --restart and --checkpoint are options of dem run");
+    if (options.checkpoint_every && !(*options.checkpoint_every > 0.0))
+      throw std::invalid_argument("--checkpoint-every must be > 0 s, got " + std::to_string(*options.checkpoint_every));
+    if (options.checkpoint_every && !options.checkpoint)
+      throw std::invalid_argument("--checkpoint-every needs --checkpoint FILE");
     input = load(options);
-    sim.emplace(std::move(input.particles), input.parameters);
+    if (options.restart) {
+      // The particles, their state and the output schedule come from the checkpoint; the physics from the
+      // scenario, which should be the checkpoint's (restore() rejects another dt or other bodies).
+      restart = read_dem_checkpoint(*options.restart);
+      sim.emplace(restart->state.particles, input.parameters);
+      sim->restore(restart->state);
+      if (restart->scenario_yaml != input.scenario.resolved_yaml)
+        spdlog::warn("{}: the scenario differs from the one the checkpoint was written with", options.restart->string());
+      spdlog::info("restarting from {} at step {} (t = {:.6g} s)", options.restart->string(), sim->step_count(), sim->time());
+    } else {
+      sim.emplace(std::move(input.particles), input.parameters);
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return kBadInput;
@@ -93,10 +117,44 @@ int execute(const CommandOptions& options, bool prepare) {
     spdlog::info("settling until the kinetic energy is below {:.3g} J/m (after t = {:.3g} s) or t = {:.3g} s", threshold,
                  fall_time, end_time);
   }
+  // Checkpoints: every `checkpoint_every` simulated seconds, and on SIGINT/SIGTERM (then stop).
+  OutputPhase phase{sim->time(), -1};
+  if (restart) phase = restart->phase;
+  int stopped_by = 0;
+  double next_checkpoint = std::numeric_limits<double>::infinity();
+  const double half_step = 0.5 * sim->dt();
+  const auto write_checkpoint = [&] {
+    write_dem_checkpoint(*options.checkpoint, {sim->state(), phase, s.resolved_yaml});
+    spdlog::info("checkpoint at step {} (t = {:.6g} s): {}", sim->step_count(), sim->time(), options.checkpoint->string());
+  };
+  if (options.checkpoint) {
+    if (options.checkpoint_every) {
+      next_checkpoint = *options.checkpoint_every;
+      while (next_checkpoint <= sim->time() + half_step) next_checkpoint += *options.checkpoint_every;
+    }
+    stop = [&, settled = std::move(stop)](const Simulation& sm) {
+      if (settled && settled(sm)) return true;
+      if (const std::optional<int> signal = signals->pending()) {
+        stopped_by = *signal;
+        spdlog::warn("signal {} at step {}: writing a checkpoint and stopping", *signal, sm.step_count());
+        write_checkpoint();
+        return true;
+      }
+      if (sm.time() >= next_checkpoint - half_step) {
+        write_checkpoint();
+        while (next_checkpoint <= sm.time() + half_step) next_checkpoint += *options.checkpoint_every;
+      }
+      return false;
+    };
+  }
   output::ProgressReporter progress(end_time);
   DriveResult result;
   try {
-    result = drive(*sim, end_time, schedule_of(s), &*recorder, &progress, stop);
+    result = drive(*sim, end_time, schedule_of(s), &*recorder, &progress, stop, &phase);
+    if (options.checkpoint && stopped_by == 0) write_checkpoint();  // the end state: a run may be extended
+  } catch (const output::OutputError& e) {
+    spdlog::error("{}", e.what());
+    return kOutputError;
   } catch (const BlowUpError& e) {
     spdlog::error("{}", e.what());
     spdlog::error("the frames written up to step {} are kept in {}", sim->step_count(), input.output.string());
@@ -109,6 +167,11 @@ int execute(const CommandOptions& options, bool prepare) {
     spdlog::warn("not settled at t = {:.3g} s: kinetic energy {:.3g} J/m (threshold {:.3g}); the last frame is used anyway",
                  sim->time(), sim->kinetic_energy(), settle_threshold(s));
   file->close();
+  if (stopped_by != 0) {
+    spdlog::warn("stopped at step {} (t = {:.6g} s); continue with: dem run {} --restart {} --out NEW.h5", sim->step_count(),
+                 sim->time(), options.scenario.string(), options.checkpoint->string());
+    return output::exit_code_for_signal(stopped_by);
+  }
 
   output::RunSummary summary;
   summary.program = "dem";

@@ -78,13 +78,16 @@ void Recorder::record(const Simulation& sim, bool with_frame) {
 }
 
 DriveResult drive(Simulation& sim, double end_time, const OutputSchedule& schedule, Recorder* recorder,
-                  output::ProgressReporter* progress, const std::function<bool(const Simulation&)>& stop) {
+                  output::ProgressReporter* progress, const std::function<bool(const Simulation&)>& stop,
+                  OutputPhase* phase) {
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t first_step = sim.step_count();
   const std::int64_t first_contacts = sim.contacts_evaluated();
   const double half_step = 0.5 * sim.dt();
-  double next_output = sim.time();
-  std::int64_t last_recorded = -1;
+  OutputPhase own{sim.time(), -1};
+  OutputPhase& at = phase ? *phase : own;
+  double& next_output = at.next_output;
+  std::int64_t& last_recorded = at.last_recorded;
   const auto due = [&] {
     if (schedule.window && sim.time() >= schedule.window->first - half_step && sim.time() <= schedule.window->second + half_step)
       return true;
@@ -103,7 +106,7 @@ DriveResult drive(Simulation& sim, double end_time, const OutputSchedule& schedu
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   };
-  if (due()) record();
+  if (last_recorded != sim.step_count() && due()) record();
   while (sim.time() < end_time - half_step) {
     sim.step();
     if (due()) record();

@@ -1,5 +1,5 @@
 # Checkpoint and restart (issue #7): in-memory state snapshots, HDF5 checkpoints, --restart.
-# Labels: unit (exact, bit-for-bit reproducibility of restored states).
+# Labels: unit (exact, bit-for-bit reproducibility of restored states), system (the executables end to end).
 cosim_add_test(NAME test_checkpoint_state
   SOURCES test_dem_state.cpp
   LIBS cosim::dem
@@ -8,3 +8,8 @@ cosim_add_test(NAME test_checkpoint_fluid_state
   SOURCES test_pore_flow_state.cpp
   LIBS cosim::fluid
   LABELS unit TIMEOUT 120)
+cosim_add_test(NAME test_checkpoint_dem_restart
+  SOURCES test_dem_restart.cpp
+  LIBS cosim::output
+  LABELS system TIMEOUT 300)
+add_dependencies(test_checkpoint_dem_restart dem)

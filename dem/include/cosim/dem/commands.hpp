@@ -3,10 +3,13 @@
 //
 //   dem run SCENARIO.yaml [--out FILE.h5] [--set key=value ...] [--force] [--json] [--log-level L]
 //   dem prepare SCENARIO.yaml [...same options]
+//   dem run SCENARIO.yaml --checkpoint CKPT.h5 [--checkpoint-every SECONDS]   # and on SIGINT/SIGTERM, and at the end
+//   dem run SCENARIO.yaml --restart CKPT.h5 --out REST.h5                     # continue from a checkpoint
 //
 // Exit codes: 0 success; 2 bad input (scenario, particles, packing file) — detected before any output file is
 // created; 3 output problem (e.g. the output file exists and --force is not given); 4 the simulation blew up
-// (the run file keeps every frame written before); 1 anything else.
+// (the run file keeps every frame written before); 130 / 143 stopped by SIGINT / SIGTERM after writing a
+// checkpoint (only with --checkpoint); 1 anything else.
 
 #include <filesystem>
 #include <optional>
@@ -22,6 +25,12 @@ struct CommandOptions {
   bool force = false;                        ///< replace an existing output file
   bool json = false;                         ///< print one line of JSON with the summary on stdout
   std::string log_level = "info";
+  /// Checkpoint file (docs/reliability.md): written atomically every `checkpoint_every` simulated seconds (at the
+  /// first step at or after each multiple), on SIGINT/SIGTERM (then the run stops), and at the end. `run` only.
+  std::optional<std::filesystem::path> checkpoint;
+  std::optional<double> checkpoint_every;    ///< s (> 0); empty: only on a signal and at the end
+  /// Continue from this checkpoint: the run file gets the rows after the checkpoint's step (a new file, `--out`).
+  std::optional<std::filesystem::path> restart;
 };
 
 /// Runs the scenario from t = 0 to time.end.

@@ -36,6 +36,14 @@ struct OutputSchedule {
   std::optional<std::pair<double, double>> window;  ///< [start, end], s
 };
 
+/// Where the output schedule stands between two steps: the next output time (accumulated by repeated
+/// `+= interval` from the start of the run) and the step of the last row written (−1: none). Checkpoints store
+/// it, so that a restarted drive() writes exactly the rows the uninterrupted one would.
+struct OutputPhase {
+  double next_output = 0.0;          ///< s
+  std::int64_t last_recorded = -1;
+};
+
 struct DriveResult {
   std::int64_t steps = 0;         ///< steps taken by this call
   double wall_seconds = 0.0;
@@ -44,8 +52,10 @@ struct DriveResult {
 
 /// Steps until time ≥ end_time or `stop` (checked after every step) returns true, recording by `schedule`
 /// (recorder may be null) and always recording a final frame at the last step. BlowUpError propagates after the
-/// rows and frames written so far are flushed (the RunFile flushes on every append).
+/// rows and frames written so far are flushed (the RunFile flushes on every append). `phase` (may be null):
+/// the schedule starts from it instead of {simulation time, none}, and it is kept up to date (`stop` may read it).
 DriveResult drive(Simulation& simulation, double end_time, const OutputSchedule& schedule, Recorder* recorder,
-                  output::ProgressReporter* progress, const std::function<bool(const Simulation&)>& stop = {});
+                  output::ProgressReporter* progress, const std::function<bool(const Simulation&)>& stop = {},
+                  OutputPhase* phase = nullptr);
 
 }  // namespace cosim::dem

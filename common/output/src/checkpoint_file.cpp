@@ -1,0 +1,62 @@
+// Atomic checkpoint files (checkpoint_file.hpp).
+#include "cosim/output/checkpoint_file.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace cosim::output {
+namespace {
+
+// fsync of a path (the file's data, then the directory entry of the rename).
+void sync_path(const std::filesystem::path& path, int flags) {
+  const int fd = ::open(path.c_str(), flags);
+  if (fd < 0) return;  // durability against power loss is best effort; the rename is what makes it atomic
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, std::string_view program,
+                      const std::function<void(H5File&)>& write) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  {
+    H5File file = H5File::create(temporary, OverwritePolicy::kOverwrite);
+    file.set_attribute("/", "format", kCheckpointFormat);
+    file.set_attribute("/", "version", kCheckpointVersion);
+    file.set_attribute("/", "program", program);
+    write(file);
+    file.close();
+  }
+  sync_path(temporary, O_RDONLY);
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    throw OutputError(path.string() + ": cannot rename " + temporary.string() + " onto it: " + std::strerror(errno));
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  sync_path(directory, O_RDONLY | O_DIRECTORY);
+}
+
+H5File open_checkpoint(const std::filesystem::path& path) {
+  H5File file = H5File::open_read(path);
+  if (!file.has_attribute("/", "format") || file.string_attribute("/", "format") != kCheckpointFormat)
+    throw OutputError(path.string() + ": not a cosim-granular checkpoint (no root attribute format = \"" +
+                      std::string(kCheckpointFormat) + "\")");
+  if (!file.has_attribute("/", "version"))
+    throw OutputError(path.string() + ": checkpoint without a version attribute");
+  const std::int64_t version = file.int64_attribute("/", "version");
+  if (version != kCheckpointVersion)
+    throw OutputError(path.string() + ": checkpoint version " + std::to_string(version) + ", this program reads version " +
+                      std::to_string(kCheckpointVersion));
+  return file;
+}
+
+std::string checkpoint_program(const H5File& file) {
+  return file.has_attribute("/", "program") ? file.string_attribute("/", "program") : std::string();
+}
+
+}  // namespace cosim::output

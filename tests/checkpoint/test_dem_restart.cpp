@@ -1,0 +1,189 @@
+// `dem run --checkpoint` and `dem run --restart` end to end: a run stopped at a checkpoint (at the end of a shorter
+// run, or by SIGINT) and restarted writes, bit for bit, the rows the uninterrupted run writes after the
+// checkpoint's step; bad checkpoint files are refused before any output, naming the file and what is wrong.
+#include "cosim/output/checkpoint_file.hpp"
+#include "cosim/output/h5_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <spawn.h>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using cosim::output::H5File;
+
+const std::string kDem = std::string(COSIM_BINARY_DIR) + "/bin/dem";
+const std::string kScenario = std::string(COSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cosim_checkpoint_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Runs `dem <arguments>` in `dir`; returns the exit status (stderr in dir/stderr.txt).
+int dem(const std::string& arguments, const fs::path& dir) {
+  const std::string command = "cd '" + dir.string() + "' && '" + kDem + "' " + arguments + " > stdout.txt 2> stderr.txt";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::int64_t checkpoint_step(const fs::path& path) {
+  const H5File file = cosim::output::open_checkpoint(path);
+  return file.int64_attribute("/dem", "step_count");
+}
+
+const char* const kRowDatasets[] = {"/series/time", "/series/step", "/series/com", "/series/kinetic_energy",
+                                    "/series/potential_energy", "/series/contacts", "/series/wall_force",
+                                    "/frames/time", "/frames/step", "/frames/position", "/frames/angle",
+                                    "/frames/velocity", "/frames/angular_velocity"};
+
+/// The rows of `dataset` whose step (/series/step or /frames/step) is in [first, last], as raw bytes.
+std::vector<unsigned char> rows(const H5File& file, const std::string& dataset, std::int64_t first, std::int64_t last) {
+  const std::string group = dataset.substr(0, dataset.find('/', 1));
+  const std::vector<std::int64_t> steps = file.read_int64s(group + "/step");
+  const cosim::output::Shape shape = file.dataset_shape(dataset);
+  std::size_t row = 1;
+  for (std::size_t k = 1; k < shape.size(); ++k) row *= shape[k];
+  std::vector<unsigned char> out;
+  auto take = [&](const auto& values) {
+    using T = typename std::decay_t<decltype(values)>::value_type;
+    for (std::size_t r = 0; r < steps.size(); ++r) {
+      if (steps[r] < first || steps[r] > last) continue;
+      const auto* bytes = reinterpret_cast<const unsigned char*>(values.data() + r * row);
+      out.insert(out.end(), bytes, bytes + row * sizeof(T));
+    }
+  };
+  if (file.dataset_type(dataset) == cosim::output::ElementType::kInt64) take(file.read_int64s(dataset));
+  else take(file.read_doubles(dataset));
+  return out;
+}
+
+/// Every row dataset of `part` with steps in [first, last] equals the uninterrupted run's rows in that range,
+/// and there is at least one such row.
+void expect_same_rows(const fs::path& whole_path, const fs::path& part_path, std::int64_t first, std::int64_t last) {
+  const H5File whole = H5File::open_read(whole_path), part = H5File::open_read(part_path);
+  for (const char* dataset : kRowDatasets) {
+    const std::vector<unsigned char> a = rows(whole, dataset, first, last), b = rows(part, dataset, first, last);
+    EXPECT_FALSE(a.empty()) << dataset;
+    ASSERT_EQ(a.size(), b.size()) << dataset << " rows with steps in [" << first << ", " << last << "]";
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size()), 0) << dataset << ", steps [" << first << ", " << last << "]";
+  }
+}
+
+std::int64_t last_step(const fs::path& run_file) {
+  const std::vector<std::int64_t> steps = H5File::open_read(run_file).read_int64s("/series/step");
+  return steps.back();
+}
+
+// The default scenario (60 settled polygons, friction, a 1 ms floor pulse at t = 5 ms written every step), cut
+// to 30 ms: stopped at 5.5 ms, in the middle of the pulse.
+TEST(DemRestart, RunStoppedInAPulseAndRestartedWritesTheUninterruptedRowsBitForBit) {
+  const fs::path dir = fresh_dir("pulse");
+  ASSERT_EQ(dem("run '" + kScenario + "' --set time.end=0.03 --out whole.h5 --log-level warn", dir), 0);
+  ASSERT_EQ(dem("run '" + kScenario + "' --set time.end=0.0055 --out first.h5 --checkpoint stop.h5 --log-level warn", dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::int64_t stop = checkpoint_step(dir / "stop.h5");
+  EXPECT_EQ(stop, last_step(dir / "first.h5"));
+  EXPECT_GT(stop, 60);  // past the pulse start (step ≈ 68 at dt = 7.3e-5 s)
+  ASSERT_EQ(dem("run '" + kScenario + "' --set time.end=0.03 --restart stop.h5 --out second.h5 --log-level warn", dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::int64_t end = last_step(dir / "whole.h5");
+  EXPECT_EQ(last_step(dir / "second.h5"), end);
+  expect_same_rows(dir / "whole.h5", dir / "first.h5", 0, stop);
+  expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, end);
+  // Nothing at or before the checkpoint's step in the continuation.
+  const std::vector<std::int64_t> steps = H5File::open_read(dir / "second.h5").read_int64s("/series/step");
+  EXPECT_GT(steps.front(), stop);
+  fs::remove_all(dir);
+}
+
+TEST(DemRestart, SigintWritesACheckpointExits130AndTheRestartMatchesTheUninterruptedRun) {
+  const fs::path dir = fresh_dir("sigint");
+  const std::string end = "--set time.end=0.4";  // ≈ 5500 steps: seconds of wall time
+  ASSERT_EQ(dem("run '" + kScenario + "' " + end + " --out whole.h5 --log-level warn", dir), 0);
+
+  // Started directly (no shell in between), so the signal goes to dem itself.
+  const std::string out = (dir / "first.h5").string(), checkpoint = (dir / "stop.h5").string();
+  std::vector<std::string> args{kDem, "run", kScenario, "--set", "time.end=0.4", "--out", out, "--checkpoint", checkpoint,
+                                "--log-level", "warn"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, kDem.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  // Once the run file has frames the time loop runs; then interrupt it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "dem died by a signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::int64_t stop = checkpoint_step(checkpoint);
+  const std::int64_t last = last_step(dir / "whole.h5");
+  ASSERT_LT(stop, last) << "the run finished before the signal: nothing to restart";
+  EXPECT_EQ(last_step(out), stop);  // the stopped run's file ends with the checkpoint's step, and is readable
+
+  ASSERT_EQ(dem("run '" + kScenario + "' " + end + " --restart stop.h5 --out second.h5 --log-level warn", dir), 0)
+      << read_text(dir / "stderr.txt");
+  expect_same_rows(dir / "whole.h5", out, 0, stop - 1);
+  expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, last);
+  fs::remove_all(dir);
+}
+
+TEST(DemRestart, MissingTruncatedForeignAndIncompleteCheckpointsAreRefusedByName) {
+  const fs::path dir = fresh_dir("bad");
+  ASSERT_EQ(dem("run '" + kScenario + "' --set time.end=0.002 --out run.h5 --checkpoint good.h5 --log-level warn", dir), 0);
+  {  // truncated: the first half of a good checkpoint
+    const std::string bytes = read_text(dir / "good.h5");
+    std::ofstream(dir / "truncated.h5", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  }
+  {  // a checkpoint without its DEM state
+    cosim::output::write_checkpoint(dir / "incomplete.h5", "dem run", [](H5File&) {});
+  }
+  {  // a checkpoint of another program
+    cosim::output::write_checkpoint(dir / "coupler.h5", "coupler run", [](H5File&) {});
+  }
+  const struct {
+    const char* file;
+    const char* says;
+  } cases[] = {{"absent.h5", "no such file"},
+               {"truncated.h5", "truncated.h5"},
+               {"run.h5", "not a cosim-granular checkpoint"},
+               {"incomplete.h5", "lacks attribute time of /dem"},
+               {"coupler.h5", "not of \"dem run\""}};
+  for (const auto& c : cases) {
+    EXPECT_EQ(dem("run '" + kScenario + "' --restart " + c.file + " --out out.h5 --log-level warn", dir), 2) << c.file;
+    EXPECT_FALSE(fs::exists(dir / "out.h5")) << c.file;
+    const std::string err = read_text(dir / "stderr.txt");
+    EXPECT_NE(err.find(c.file), std::string::npos) << err;
+    EXPECT_NE(err.find(c.says), std::string::npos) << err;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
