@@ -50,8 +50,8 @@ double on_line_tolerance(const Vec2& origin, const Vec2& direction) {
 // Keeps the part of `in` where side(x) = cross(direction, x − origin) ≥ 0 (left of the directed line).
 // Points on the line (within on_line_tolerance) count as inside, so touching outlines give a zero-area polygon,
 // removed later; an edge lying on both outlines keeps the clipped polygon's tag.
-template <class Buffer>
-void clip_left_of(const Buffer& in, const Vec2& origin, const Vec2& direction, Buffer& out) {
+template <class Input, class Buffer>
+void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Buffer& out) {
   out.clear();
   const std::size_t n = in.size();
   if (n == 0) return;
@@ -132,13 +132,26 @@ Overlap finish(const Buffer& clipped) {
 // Clips `a` by every edge line of `b`, starting with the edge of b that faces a most (the largest outward normal
 // component towards a's vertex mean): for the shallow overlaps of a DEM that first cut leaves a few vertices,
 // which makes the remaining passes cheap. The two buffers alternate; no copies between passes.
+// The input polygon read as tagged vertices (every edge on its own outline), without copying it.
+struct UntaggedView {
+  std::span<const Vec2> points;
+  std::size_t size() const { return points.size(); }
+  TaggedVertex operator[](std::size_t i) const { return {points[i], false}; }
+};
+
 template <class Buffer>
 const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, Buffer& first, Buffer& second) {
-  load(a, first);
-  const std::size_t m = b.size();
+  first.clear();
+  const std::size_t n = a.size(), m = b.size();
+  if (n == 0) return first;
+  Vec2 lo = a[0], hi = a[0];
   Vec2 towards_a = Vec2::Zero();
-  for (const Vec2& v : a) towards_a += v;
-  towards_a /= static_cast<double>(a.size());
+  for (const Vec2& v : a) {
+    towards_a += v;
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  towards_a /= static_cast<double>(n);
   Vec2 mean_b = Vec2::Zero();
   for (const Vec2& v : b) mean_b += v;
   towards_a -= mean_b / static_cast<double>(m);
@@ -151,23 +164,26 @@ const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, 
       start = j;
     }
   }
-  Buffer* in = &first;
-  Buffer* out = &second;
-  // Passes whose line leaves the working polygon's bounding box entirely inside are skipped (they would copy it
-  // unchanged): for a shallow contact only the one or two edges of b that cut a do any work.
-  if (in->empty()) return *in;
-  Vec2 lo, hi;
-  bounding_box_of(*in, lo, hi);
-  for (std::size_t k = 0; k < m && !in->empty(); ++k) {
-    const std::size_t j = (start + k) % m;
+  // `in` is null while no pass has cut a (the first real pass reads a in place); the two buffers then alternate.
+  // Passes whose line leaves the working polygon's bounding box [lo, hi] entirely inside are skipped (they would
+  // copy it unchanged): for a shallow contact only the one or two edges of b that cut a do any work.
+  const Buffer* in = nullptr;
+  Buffer* out = &first;
+  for (std::size_t k = 0, j = start; k < m; ++k) {
     const Vec2& p = b[j];
-    const Vec2 direction = b[j + 1 < m ? j + 1 : 0] - p;
+    j = j + 1 < m ? j + 1 : 0;
+    const Vec2 direction = b[j] - p;
     if (box_left_of(lo, hi, p, direction)) continue;
-    clip_left_of(*in, p, direction, *out);
-    std::swap(in, out);
-    if (!in->empty()) bounding_box_of(*in, lo, hi);
+    if (in) clip_left_of(*in, p, direction, *out);
+    else clip_left_of(UntaggedView{a}, p, direction, *out);
+    in = out;
+    out = out == &first ? &second : &first;
+    if (in->empty()) return *in;
+    bounding_box_of(*in, lo, hi);
   }
-  return *in;
+  if (in) return *in;
+  load(a, first);  // a lies inside b
+  return first;
 }
 
 }  // namespace
@@ -182,10 +198,9 @@ Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b) {
 Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {
   if (polygon.size() > kMaxVertices)
     throw std::length_error("half_plane_overlap: polygon with more than kMaxVertices vertices");
-  FixedBuffer work, clipped;
-  load(polygon, work);
+  FixedBuffer clipped;
   // The inner side (x − p)·n ≤ 0 is the left of the direction perp(n): cross(perp(n), x − p) = −n·(x − p).
-  clip_left_of(work, point_on_line, perp(outward_normal), clipped);
+  clip_left_of(UntaggedView{polygon}, point_on_line, perp(outward_normal), clipped);
   return finish(clipped);
 }
 
