@@ -2,8 +2,11 @@
 //             [--dem-endpoint E] [--fluid-endpoint E] [--log-level L]
 // Runs the DEM (and the fluid, if the scenario has a fluid section) as child processes coupled over
 // cosim.proto; see docs/coupling.md. Exit codes: 0 ok, 1 a solver failed, 2 bad input, 130 interrupted.
+// coupler keygen DIR NAME... writes CURVE key pairs DIR/NAME.key (public) and DIR/NAME.key_secret (mode 0600)
+// for coupling.curve_keys and `serve --curve-secret/--curve-allow` (docs/reliability.md, "Security").
 #include "cosim/coupler/run_command.hpp"
 #include "cosim/output/logging.hpp"
+#include "cosim/wire/curve.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -22,7 +25,26 @@ int main(int argc, char** argv) {
   run->add_option("--dem-endpoint", command.dem_endpoint, "connect to `dem serve E` started elsewhere");
   run->add_option("--fluid-endpoint", command.fluid_endpoint, "connect to `fluid serve E` started elsewhere");
   run->add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off");
+
+  std::string key_folder;
+  std::vector<std::string> key_names;
+  auto* keygen = app.add_subcommand("keygen", "write CURVE key pairs DIR/NAME.key and DIR/NAME.key_secret");
+  keygen->add_option("folder", key_folder, "folder for the key files (created with mode 0700)")->required();
+  keygen->add_option("names", key_names, "one key pair per name, e.g. coupler dem fluid")->required();
   CLI11_PARSE(app, argc, argv);
+
+  if (keygen->parsed()) {
+    try {
+      for (const auto& name : key_names) {
+        cosim::wire::write_curve_key_files(key_folder, name, cosim::wire::generate_curve_key_pair());
+        std::printf("%s/%s.key, %s.key_secret\n", key_folder.c_str(), name.c_str(), name.c_str());
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "coupler keygen: %s\n", e.what());
+      return cosim::coupler::kExitBadInput;
+    }
+    return 0;
+  }
 
   try {
     cosim::output::setup_logging("coupler", cosim::output::parse_log_level(log_level));

@@ -14,10 +14,14 @@ int main(int argc, char** argv) {
   serve->add_option("--parent-pid", parent_pid, "exit when this process (the coupler) is gone");
   serve->add_option("--idle-timeout", idle_timeout, "seconds to wait for the coupler's next message")
       ->check(CLI::PositiveNumber);
+  cosim::wire::ServeOptions options;  // size limit and CURVE key files (solver_server.hpp)
+  serve->add_option("--max-message-bytes", options.max_message_bytes, "largest message accepted, bytes")
+      ->check(CLI::Range(4096L, 2147483647L));
+  serve->add_option("--curve-secret", options.curve_secret, "this solver's CURVE key (NAME.key_secret)");
+  serve->add_option("--curve-allow", options.curve_allow, "a coupler's public key (NAME.key) or a folder of them");
   CLI11_PARSE(app, argc, argv);
 
   cosim::coupler::DragLawFluid fluid;
-  cosim::wire::ServeOptions options;
   options.parent_pid = parent_pid;
   options.idle_timeout = std::chrono::milliseconds(static_cast<long>(idle_timeout * 1000));
   return cosim::wire::serve(endpoint, fluid, options);

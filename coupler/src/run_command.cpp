@@ -7,13 +7,16 @@
 #include "cosim/output/progress.hpp"
 #include "cosim/output/run_file.hpp"
 #include "cosim/output/summary.hpp"
+#include "cosim/scenario/endpoint.hpp"
 #include "cosim/scenario/loader.hpp"
+#include "cosim/wire/curve.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <unistd.h>
@@ -40,25 +43,72 @@ std::string connect_uri(const scenario::Endpoint& bound, const std::string& role
   return bound.uri;
 }
 
+/// CURVE keys of a run (coupling.curve_keys, docs/reliability.md "Security"): the coupler's key pair and, per
+/// solver, its public key; all read, and the secret files of the solvers to start checked, before anything starts.
+struct CurveKeys {
+  std::filesystem::path folder;
+  wire::CurveKeyPair coupler;
+  std::map<std::string, std::string> server_keys;  ///< role -> public key
+};
+
+/// `roles`: (role, whether the coupler starts that solver itself).
+CurveKeys read_curve_keys(const std::filesystem::path& folder, const std::vector<std::pair<std::string, bool>>& roles) {
+  wire::require_curve();
+  CurveKeys keys;
+  keys.folder = folder;
+  keys.coupler = wire::read_curve_secret_key(folder / "coupler.key_secret");
+  (void)wire::read_curve_public_key(folder / "coupler.key");  // handed to the solvers the coupler starts
+  for (const auto& [role, spawned] : roles) {
+    keys.server_keys[role] = wire::read_curve_public_key(folder / (role + ".key"));
+    if (spawned) {
+      const auto own = wire::read_curve_secret_key(folder / (role + ".key_secret"));
+      if (own.public_key != keys.server_keys[role])
+        throw std::invalid_argument((folder / (role + ".key")).string() + ": not the public key of " +
+                                    (folder / (role + ".key_secret")).string());
+    }
+  }
+  return keys;
+}
+
+/// The options of the channel to one solver: the size limit and, under CURVE, the keys.
+wire::ChannelOptions channel_options(const std::string& role, const scenario::Coupling& coupling,
+                                     const std::optional<CurveKeys>& keys) {
+  wire::ChannelOptions o;
+  o.max_message_bytes = static_cast<std::size_t>(coupling.max_message_bytes);
+  o.curve_setting = "coupling.curve_keys";
+  if (keys) o.curve = wire::CurveOptions{keys->coupler, keys->server_keys.at(role), {}};
+  return o;
+}
+
 /// Starts (or connects to) one solver.
 std::unique_ptr<SolverLink> open_solver(const std::string& role, const std::optional<std::string>& external_endpoint,
                                         const std::optional<scenario::Endpoint>& scenario_endpoint,
                                         const std::optional<std::string>& executable, const std::string& default_name,
-                                        const scenario::Coupling& coupling, StopSignals& stop) {
+                                        const scenario::Coupling& coupling, const std::optional<CurveKeys>& keys,
+                                        StopSignals& stop) {
   const auto timeout = std::chrono::milliseconds(static_cast<long>(coupling.timeout * 1000.0));
   if (external_endpoint) {
-    spdlog::info("{}: connecting to the solver serving at {}", role, *external_endpoint);
-    return std::make_unique<SolverLink>(role, *external_endpoint, std::nullopt, timeout, &stop);
+    spdlog::info("{}: connecting to the solver serving at {}{}", role, *external_endpoint, keys ? " (CURVE)" : "");
+    return std::make_unique<SolverLink>(role, *external_endpoint, std::nullopt, timeout, &stop,
+                                        channel_options(role, coupling, keys));
   }
   const std::string endpoint = scenario_endpoint ? scenario_endpoint->uri : private_endpoint(role);
   const std::string connect_to = scenario_endpoint ? connect_uri(*scenario_endpoint, role) : endpoint;
   const std::filesystem::path program = executable ? std::filesystem::path(*executable) : sibling_executable(default_name);
   // The solver's idle timeout must outlast the longest wait on the other solver: use 10 coupler timeouts.
-  const std::vector<std::string> args = {"serve", endpoint, "--parent-pid", std::to_string(::getpid()),
-                                         "--idle-timeout", std::to_string(10.0 * coupling.timeout)};
+  std::vector<std::string> args = {"serve", endpoint, "--parent-pid", std::to_string(::getpid()),
+                                   "--idle-timeout", std::to_string(10.0 * coupling.timeout),
+                                   "--max-message-bytes", std::to_string(coupling.max_message_bytes)};
+  if (keys) {
+    for (const std::string& arg : {std::string("--curve-secret"), (keys->folder / (role + ".key_secret")).string(),
+                                   std::string("--curve-allow"), (keys->folder / "coupler.key").string()})
+      args.push_back(arg);
+  }
   auto process = SolverProcess::spawn(program, args, role);
-  spdlog::info("{}: started {} (pid {}) serving at {}", role, program.string(), process.pid(), endpoint);
-  return std::make_unique<SolverLink>(role, connect_to, std::move(process), timeout, &stop);
+  spdlog::info("{}: started {} (pid {}) serving at {}{}", role, program.string(), process.pid(), endpoint,
+               keys ? " (CURVE)" : "");
+  return std::make_unique<SolverLink>(role, connect_to, std::move(process), timeout, &stop,
+                                      channel_options(role, coupling, keys));
 }
 
 std::string default_fluid_program(const scenario::Scenario& s) {
@@ -78,11 +128,26 @@ int run(const RunCommand& command) {
   StopSignals stop;  // first: every thread started from here on (ZeroMQ's) inherits the blocked mask
 
   scenario::Scenario scenario;
+  std::optional<CurveKeys> curve_keys;
   try {
     scenario = scenario::load_scenario(command.scenario_file, command.overrides);
     // Endpoints that cannot work are bad input too: found before any file or process is created.
     if (scenario.coupling.dem_endpoint) connect_uri(*scenario.coupling.dem_endpoint, "dem");
     if (scenario.coupling.fluid_endpoint) connect_uri(*scenario.coupling.fluid_endpoint, "fluid");
+    // Solvers started elsewhere: a network endpoint needs CURVE keys, as one in the scenario does.
+    for (const auto& [option, endpoint] : {std::pair{"--dem-endpoint", command.dem_endpoint},
+                                           std::pair{"--fluid-endpoint", command.fluid_endpoint}}) {
+      if (endpoint && !scenario.coupling.curve_keys && !wire::is_local_endpoint(*endpoint))
+        throw std::invalid_argument(std::string(option) + " " + *endpoint +
+                                    " is reachable from the network; without CURVE keys only ipc:// and tcp on "
+                                    "127.0.0.0/8, [::1] or localhost are allowed: set coupling.curve_keys (a "
+                                    "folder made by `coupler keygen`)");
+    }
+    if (scenario.coupling.curve_keys) {
+      std::vector<std::pair<std::string, bool>> roles = {{"dem", !command.dem_endpoint}};
+      if (scenario.fluid) roles.emplace_back("fluid", !command.fluid_endpoint);
+      curve_keys = read_curve_keys(*scenario.coupling.curve_keys, roles);
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
@@ -107,10 +172,10 @@ int run(const RunCommand& command) {
   int exit_code = kExitOk;
   try {
     const auto& c = scenario.coupling;
-    dem = open_solver("dem", command.dem_endpoint, c.dem_endpoint, c.dem_executable, "dem", c, stop);
+    dem = open_solver("dem", command.dem_endpoint, c.dem_endpoint, c.dem_executable, "dem", c, curve_keys, stop);
     if (wet)
       fluid = open_solver("fluid", command.fluid_endpoint, c.fluid_endpoint, c.fluid_executable,
-                          default_fluid_program(scenario), c, stop);
+                          default_fluid_program(scenario), c, curve_keys, stop);
     // The recorder needs to know whether fluid frames carry fields: only known after the handshake, which
     // CoupledRun::start does; the FEM fluid provides them, the drag law does not.
     recorder.emplace(*file, scenario, wet, wet && c.fluid_solver == scenario::FluidSolver::fem);

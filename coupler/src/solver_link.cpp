@@ -10,8 +10,8 @@ StopRequested::StopRequested(int signal_number)
 
 namespace {
 
-wire::ChannelOptions options_for(std::chrono::milliseconds timeout, std::function<void()> hook) {
-  wire::ChannelOptions o;
+wire::ChannelOptions options_for(wire::ChannelOptions o, std::chrono::milliseconds timeout,
+                                 std::function<void()> hook) {
   o.receive_timeout = timeout;
   o.send_timeout = timeout;
   o.while_waiting = std::move(hook);
@@ -21,11 +21,12 @@ wire::ChannelOptions options_for(std::chrono::milliseconds timeout, std::functio
 }  // namespace
 
 SolverLink::SolverLink(std::string name, const std::string& endpoint, std::optional<SolverProcess> process,
-                       std::chrono::milliseconds timeout, StopSignals* stop_signals)
+                       std::chrono::milliseconds timeout, StopSignals* stop_signals, wire::ChannelOptions channel)
     : name_(std::move(name)),
       process_(std::move(process)),
       stop_signals_(stop_signals),
-      channel_(wire::Channel::connect(endpoint, name_, options_for(timeout, [this] { watch(); }))) {}
+      channel_(wire::Channel::connect(endpoint, name_,
+                                      options_for(std::move(channel), timeout, [this] { watch(); }))) {}
 
 void SolverLink::watch() {
   if (stop_signals_)

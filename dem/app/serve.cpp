@@ -59,10 +59,10 @@ class DemServer final : public wire::SolverBackend {
   }
 
   wire::StepReply step(const wire::StepRequest& request) override {
-    if (!sim_) throw std::runtime_error("StepRequest before Hello");
+    if (!sim_) throw wire::InvalidRequest("StepRequest before Hello");
     const auto t0 = std::chrono::steady_clock::now();
     if (std::abs(request.dt - sim_->dt()) > 1e-12 * sim_->dt())
-      throw std::runtime_error("StepRequest dt = " + std::to_string(request.dt) + " s, the DEM steps with dt = " +
+      throw wire::InvalidRequest("StepRequest dt = " + std::to_string(request.dt) + " s, the DEM steps with dt = " +
                                std::to_string(sim_->dt()) + " s");
     if (!request.loads.empty()) {
       if (request.loads.size() != forces_.size())
@@ -106,7 +106,7 @@ void register_serve_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber);
   serve->callback([options, &exit_code] {
     DemServer server;
-    wire::ServeOptions serve_options;
+    wire::ServeOptions serve_options = options->wire;
     serve_options.parent_pid = options->parent_pid;
     serve_options.idle_timeout = std::chrono::milliseconds(static_cast<long>(options->idle_timeout * 1000));
     exit_code = wire::serve(options->endpoint, server, serve_options);
@@ -114,3 +114,8 @@ void register_serve_command(CLI::App& app, int& exit_code) {
 }
 
 }  // namespace cosim::dem::app
+    wire::ServeOptions wire;  // size limit and CURVE key files (solver_server.hpp)
+  serve->add_option("--max-message-bytes", options->wire.max_message_bytes, "largest message accepted, bytes")
+      ->check(CLI::Range(4096L, 2147483647L));
+  serve->add_option("--curve-secret", options->wire.curve_secret, "this solver's CURVE key (NAME.key_secret)");
+  serve->add_option("--curve-allow", options->wire.curve_allow, "a coupler's public key (NAME.key) or a folder of them");

@@ -52,7 +52,8 @@ class PoreFlowServer final : public wire::SolverBackend {
   }
 
   wire::Ready accept_setup(const wire::Setup& setup) override {
-    if (!setup.outlines_are_cores) throw std::runtime_error("Setup: expected particle cores, got full outlines");
+    if (flow_) throw wire::InvalidRequest("a second Setup: the pore space is already meshed");
+    if (!setup.outlines_are_cores) throw wire::InvalidRequest("Setup: expected particle cores, got full outlines");
     config_.cores.clear();
     for (const auto& p : setup.particles) config_.cores.push_back(p.outline);
     flow_ = std::make_unique<PoreFlow>(config_, poses_of(setup.initial));
@@ -62,10 +63,10 @@ class PoreFlowServer final : public wire::SolverBackend {
   }
 
   wire::StepReply step(const wire::StepRequest& request) override {
-    if (!flow_) throw std::runtime_error("StepRequest before Setup");
+    if (!flow_) throw wire::InvalidRequest("StepRequest before Setup");
     const auto n = static_cast<std::size_t>(flow_->core_count());
     if (request.states.size() != n)
-      throw std::runtime_error("StepRequest has " + std::to_string(request.states.size()) + " particle states for " +
+      throw wire::InvalidRequest("StepRequest has " + std::to_string(request.states.size()) + " particle states for " +
                                std::to_string(n) + " cores");
     std::vector<Eigen::Vector2d> velocities(n);
     std::vector<double> angular(n);
@@ -96,7 +97,7 @@ class PoreFlowServer final : public wire::SolverBackend {
   }
 
   wire::FluidFrame frame(const wire::FrameRequest& request) override {
-    if (!flow_) throw std::runtime_error("FrameRequest before Setup");
+    if (!flow_) throw wire::InvalidRequest("FrameRequest before Setup");
     const auto& space = flow_->space();
     const auto state = flow_->state();
     const int vertices = space.vertex_count();
@@ -141,7 +142,7 @@ void register_serve_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   serve->callback([options] {
     PoreFlowServer server;
-    wire::ServeOptions serve_options;
+    wire::ServeOptions serve_options = options->wire;
     serve_options.parent_pid = options->parent_pid;
     serve_options.idle_timeout = std::chrono::milliseconds(static_cast<long>(options->idle_timeout * 1000));
     const int code = wire::serve(options->endpoint, server, serve_options);
@@ -150,3 +151,8 @@ void register_serve_command(CLI::App& app) {
 }
 
 }  // namespace cosim::fluid::app
+    wire::ServeOptions wire;  // size limit and CURVE key files (solver_server.hpp)
+  serve->add_option("--max-message-bytes", options->wire.max_message_bytes, "largest message accepted, bytes")
+      ->check(CLI::Range(4096L, 2147483647L));
+  serve->add_option("--curve-secret", options->wire.curve_secret, "this solver's CURVE key (NAME.key_secret)");
+  serve->add_option("--curve-allow", options->wire.curve_allow, "a coupler's public key (NAME.key) or a folder of them");

@@ -99,3 +99,6 @@ int main(int argc, char** argv) {
   FakeDem dem;
   return wire::serve(argv[2], dem, options);
 }
+    if (key == "--max-message-bytes") options.max_message_bytes = std::strtoull(argv[i + 1], nullptr, 10);
+    if (key == "--curve-secret") options.curve_secret = argv[i + 1];
+    if (key == "--curve-allow") options.curve_allow.push_back(argv[i + 1]);

@@ -32,9 +32,10 @@ class StopRequested : public std::runtime_error {
 
 class SolverLink {
  public:
-  /// `process` empty: the solver was started elsewhere (--dem-endpoint / --fluid-endpoint).
+  /// `process` empty: the solver was started elsewhere (--dem-endpoint / --fluid-endpoint). `channel` gives
+  /// the size limit and CURVE keys (its timeouts and wait hook are replaced by `timeout` and the watch).
   SolverLink(std::string name, const std::string& endpoint, std::optional<SolverProcess> process,
-             std::chrono::milliseconds timeout, StopSignals* stop_signals);
+             std::chrono::milliseconds timeout, StopSignals* stop_signals, wire::ChannelOptions channel = {});
   SolverLink(const SolverLink&) = delete;  // the channel's wait hook refers to this object
   SolverLink& operator=(const SolverLink&) = delete;
 
