@@ -8,6 +8,7 @@ add_library(cosim_fluid
   src/reference_element.cpp
   src/taylor_hood_space.cpp
   src/sparse_lu.cpp
+  src/reusing_linear_solver.cpp
   src/system_pattern.cpp
   src/system_assembly.cpp
   src/constraints.cpp

@@ -9,7 +9,7 @@
 
 #include "constraints.hpp"
 #include "cosim/fluid/field_evaluation.hpp"
-#include "sparse_lu.hpp"
+#include "reusing_linear_solver.hpp"
 #include "surface_forces_internal.hpp"
 #include "system_assembly.hpp"
 
@@ -43,7 +43,8 @@ struct NavierStokesSolver::Impl {
   SolverOptions options;
   Constraints constraints;
   SystemPattern pattern;
-  std::unique_ptr<SparseLu> lu;
+  std::unique_ptr<ReusingLinearSolver> linear_solver;
+  double factored_time_coefficient = 0;               // a0/Δt of the matrix last factored (reuse policy)
   std::vector<double> values, residual, rhs, delta;
   std::vector<double> x;                              // current state (global dofs)
   std::vector<Eigen::Vector2d> u_n, u_nm1;            // velocity history at the P2 nodes
@@ -57,7 +58,7 @@ struct NavierStokesSolver::Impl {
       : space(std::move(s)), problem(std::move(p)), options(o) {
     constraints = make_constraints(space, problem.boundary_conditions);
     pattern = build_system_pattern(space, constraints.constrained);
-    lu = std::make_unique<SparseLu>(pattern.size, pattern.col_start, pattern.row_index);
+    linear_solver = std::make_unique<ReusingLinearSolver>(pattern.size, pattern.col_start, pattern.row_index, options.reuse);
     x.assign(static_cast<std::size_t>(space.dof_count()), 0.0);
     apply_dirichlet_values(space, constraints, problem.boundary_conditions, t, x);
   }
@@ -86,33 +87,44 @@ struct NavierStokesSolver::Impl {
     double r0 = -1;
     for (int it = 0;; ++it) {
       auto t0 = Clock::now();
-      const bool may_solve = it < max_iterations;
-      // Residual (and, if another solve may follow, the Jacobian) at the current iterate.
-      assemble_system(space, pattern, input, residual, nullptr);
-      const double r = norm_free(residual, constraints.constrained);
-      report.residual_norms.push_back(r);
-      if (r0 < 0) r0 = r;
-      const bool converged = r <= options.absolute_tolerance || r <= options.relative_tolerance * r0;
-      if ((converged && it > 0) || (converged && r == 0) || (single_linear_solve && it == 1)) {
+      if (single_linear_solve && it == 1) {
+        // One Oseen solve: the residual after it is that of the final state, assembled below for the forces.
         report.converged = true;
-        report.seconds.assemble += seconds_since(t0);
         break;
       }
-      if (!may_solve) {
-        report.seconds.assemble += seconds_since(t0);
-        break;
+      const bool may_solve = it < max_iterations;
+      // Residual (and, if another solve may follow, the Jacobian) at the current iterate. The single Oseen solve
+      // needs the Jacobian in any case: one pass gives both.
+      if (!single_linear_solve) {
+        assemble_system(space, pattern, input, residual, nullptr);
+        const double r = norm_free(residual, constraints.constrained);
+        report.residual_norms.push_back(r);
+        if (r0 < 0) r0 = r;
+        const bool converged = r <= options.absolute_tolerance || r <= options.relative_tolerance * r0;
+        if ((converged && it > 0) || (converged && r == 0) || !may_solve) {
+          report.converged = converged;
+          report.seconds.assemble += seconds_since(t0);
+          break;
+        }
       }
       assemble_system(space, pattern, input, residual, &values);
+      if (single_linear_solve) report.residual_norms.push_back(norm_free(residual, constraints.constrained));
       report.seconds.assemble += seconds_since(t0);
       rhs.assign(residual.size(), 0.0);
       for (std::size_t i = 0; i < residual.size(); ++i) rhs[i] = constraints.constrained[i] ? 0.0 : -residual[i];
-      t0 = Clock::now();
-      lu->factor(values);
-      report.seconds.factor += seconds_since(t0);
-      t0 = Clock::now();
+      // The mass term a0/Δt dominates the matrix at small Δt: a change of it needs a fresh factorization.
+      const double a = input.coefficients.time_coefficient;
+      if (std::abs(a - factored_time_coefficient) > options.reuse.max_time_coefficient_change * std::abs(a))
+        linear_solver->invalidate();
       delta.assign(residual.size(), 0.0);
-      lu->solve(rhs, delta);
-      report.seconds.solve += seconds_since(t0);
+      const LinearSolveReport linear = linear_solver->solve(values, rhs, delta);
+      if (linear.factored) {
+        factored_time_coefficient = a;
+        ++report.factorizations;
+      }
+      report.krylov_iterations += linear.krylov_iterations;
+      report.seconds.factor += linear.factor_seconds;
+      report.seconds.solve += linear.solve_seconds;
       for (std::size_t i = 0; i < x.size(); ++i) x[i] += delta[i];
       ++report.newton_iterations;
     }
@@ -120,9 +132,12 @@ struct NavierStokesSolver::Impl {
     // The residuals at the final state for the residual-based forces (the pressure shift leaves them unchanged
     // on a closed hole: c ∮ n = 0): the solve's own form for the force, the true-stress form for the torque
     // (surface_forces_internal.hpp explains why).
+    const auto t_forces = Clock::now();
     assemble_system(space, pattern, input, last_residual, nullptr);
+    if (single_linear_solve) report.residual_norms.push_back(norm_free(last_residual, constraints.constrained));
     input.coefficients.true_stress_residual = true;
     assemble_system(space, pattern, input, last_residual_true_stress, nullptr);
+    report.seconds.assemble += seconds_since(t_forces);
     report.seconds.total = seconds_since(start);
     return report;
   }

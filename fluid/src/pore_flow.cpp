@@ -217,6 +217,8 @@ PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std:
   m.p2_previous = p2_before;
   m.dt_previous = dt;
   step.newton_iterations = report.newton_iterations;
+  step.factorizations = report.factorizations;
+  step.krylov_iterations = report.krylov_iterations;
   step.converged = report.converged;
   step.seconds.assemble = report.seconds.assemble;
   step.seconds.factor = report.seconds.factor;

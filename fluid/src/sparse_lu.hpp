@@ -25,6 +25,8 @@ class SparseLu {
   void solve(std::span<const double> b, std::span<double> x) const;
   bool has_symbolic() const { return symbolic_ != nullptr; }
   int symbolic_analyses() const { return symbolic_analyses_; }
+  const std::vector<std::int64_t>& col_start() const { return col_start_; }
+  const std::vector<std::int64_t>& row_index() const { return row_index_; }
 
  private:
   int size_;

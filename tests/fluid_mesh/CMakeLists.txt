@@ -2,6 +2,8 @@
 cosim_add_test(NAME test_fluid_mesher SOURCES test_mesher.cpp LIBS cosim::fluid_mesh LABELS unit TIMEOUT 60)
 cosim_add_test(NAME test_fluid_point_locator SOURCES test_point_locator.cpp LIBS cosim::fluid_mesh LABELS unit TIMEOUT 60)
 cosim_add_test(NAME test_fluid_mesh_motion SOURCES test_mesh_motion.cpp LIBS cosim::fluid_mesh LABELS verification TIMEOUT 60)
+# The geometric conservation law of the BDF2 ALE scheme: closed-form defect of a rotating core, third order locally.
+cosim_add_test(NAME test_fluid_gcl SOURCES test_gcl.cpp LIBS cosim::fluid_mesh LABELS verification TIMEOUT 60)
 # The moving-domain fluid (PoreFlow on the FEM solver): hydrostatic buoyancy, a rotating core through re-meshing.
 cosim_add_test(NAME test_pore_flow SOURCES test_pore_flow.cpp LIBS cosim::fluid LABELS verification TIMEOUT 90)
 # `fluid run` end to end (system): runs the executable and reads its run file.

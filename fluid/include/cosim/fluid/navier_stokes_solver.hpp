@@ -33,8 +33,24 @@ enum class Linearization {
   SemiImplicit,  ///< one Oseen solve per step, convecting velocity extrapolated (time-dependent runs only)
 };
 
+/// Reuse of a factorization across solves (fluid/src/reusing_linear_solver.hpp): GMRES preconditioned by the last
+/// UMFPACK factorization while it converges within `refactor_after` iterations. Off: every solve factors.
+struct FactorizationReuse {
+  bool enabled = false;
+  int max_iterations = 12;   ///< GMRES iterations before giving up and factoring (the solve is then redone)
+  int refactor_after = 6;    ///< a Krylov solve that needed more iterations marks the factorization stale
+  double tolerance = 1e-12;  ///< GMRES's own stop, on the preconditioned residual ‖A_old⁻¹(b − A x)‖ / ‖A_old⁻¹b‖
+  /// Acceptance on the true relative residual ‖b − A x‖₂/‖b‖₂ (else: factor and solve directly). A fresh
+  /// factorization (no refinement) reaches 1e-11–1e-10 on the wide-system matrices (ρ/Δt = 1e7 beside μ/h²).
+  double max_relative_residual = 1e-9;
+  /// A relative change of the mass coefficient a0/Δt larger than this since the factorization forces a new one
+  /// (the mass term dominates the matrix at small Δt).
+  double max_time_coefficient_change = 0.01;
+};
+
 struct SolverOptions {
   Linearization linearization = Linearization::Newton;
+  FactorizationReuse reuse;
   int max_newton_iterations = 20;
   double absolute_tolerance = 1e-10;  ///< on ‖R‖₂ of the free rows (momentum in N/m, continuity in m²/s)
   double relative_tolerance = 1e-12;  ///< on ‖R‖₂ / ‖R₀‖₂
@@ -44,12 +60,14 @@ struct SolverOptions {
 struct PhaseSeconds {
   double assemble = 0;
   double factor = 0;  ///< UMFPACK symbolic (first time only) + numeric
-  double solve = 0;   ///< triangular solves
+  double solve = 0;   ///< triangular solves (and Krylov iterations when a factorization is reused)
   double total = 0;
 };
 
 struct StepReport {
   int newton_iterations = 0;             ///< linear solves done
+  int factorizations = 0;                ///< numeric factorizations among them (the others: Krylov solves)
+  int krylov_iterations = 0;             ///< GMRES iterations, summed over the linear solves
   std::vector<double> residual_norms;    ///< ‖R‖₂ before each iteration, and after the last
   bool converged = false;
   PhaseSeconds seconds;

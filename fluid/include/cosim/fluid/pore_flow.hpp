@@ -89,6 +89,8 @@ struct PoreFlowSeconds {
 struct PoreFlowStep {
   std::vector<SurfaceForces> forces;  ///< per core, torque about its centroid (box frame)
   int newton_iterations = 0;
+  int factorizations = 0;     ///< numeric factorizations of the Navier–Stokes matrix this step
+  int krylov_iterations = 0;  ///< GMRES iterations on a reused factorization (SolverOptions::reuse)
   bool converged = false;
   RemeshReason remesh_reason = RemeshReason::None;  ///< why this step re-meshed (None: it did not)
   int remesh_count = 0;                 ///< re-meshes since construction

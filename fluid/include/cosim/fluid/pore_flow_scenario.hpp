@@ -25,6 +25,8 @@ inline PoreFlowConfig pore_flow_config(const scenario::Scenario& s) {
       f.scheme == scenario::FluidScheme::newton ? Linearization::Newton : Linearization::SemiImplicit;
   c.solver.relative_tolerance = f.newton.tolerance;
   c.solver.max_newton_iterations = f.newton.max_iterations;
+  // Successive ALE steps change the matrix little: GMRES on the last factorization (docs/performance.md, Fluid).
+  c.solver.reuse.enabled = true;
   return c;
 }
 

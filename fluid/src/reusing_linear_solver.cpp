@@ -1,0 +1,84 @@
+#include "reusing_linear_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/SparseCore>
+#include <unsupported/Eigen/IterativeSolvers>
+
+namespace cosim::fluid {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+using CscMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, std::int64_t>;
+
+/// Eigen preconditioner interface over an existing factorization: solve(r) = A_old⁻¹ r; compute() does nothing
+/// (the factorization is kept on purpose).
+class FactorizationPreconditioner {
+ public:
+  FactorizationPreconditioner() = default;
+  void set(const SparseLu* lu) { lu_ = lu; }
+  template <typename M> FactorizationPreconditioner& analyzePattern(const M&) { return *this; }
+  template <typename M> FactorizationPreconditioner& factorize(const M&) { return *this; }
+  template <typename M> FactorizationPreconditioner& compute(const M&) { return *this; }
+  template <typename Rhs> Eigen::VectorXd solve(const Rhs& r) const {
+    const Eigen::VectorXd rhs = r;
+    Eigen::VectorXd z(rhs.size());
+    lu_->solve({rhs.data(), static_cast<std::size_t>(rhs.size())}, {z.data(), static_cast<std::size_t>(z.size())});
+    return z;
+  }
+  Eigen::ComputationInfo info() { return Eigen::Success; }
+
+ private:
+  const SparseLu* lu_ = nullptr;
+};
+
+}  // namespace
+
+ReusingLinearSolver::ReusingLinearSolver(int size, std::vector<std::int64_t> col_start,
+                                         std::vector<std::int64_t> row_index, FactorizationReuse reuse)
+    : reuse_(reuse), lu_(size, std::move(col_start), std::move(row_index)) {}
+
+LinearSolveReport ReusingLinearSolver::solve(std::span<const double> values, std::span<const double> b,
+                                             std::span<double> x) {
+  LinearSolveReport report;
+  if (reuse_.enabled && !stale_) {
+    const auto start = Clock::now();
+    const auto n = static_cast<Eigen::Index>(b.size());
+    const Eigen::Map<const CscMatrix> a(n, n, static_cast<Eigen::Index>(values.size()), lu_.col_start().data(),
+                                        lu_.row_index().data(), values.data());
+    const Eigen::Map<const Eigen::VectorXd> rhs(b.data(), n);
+    Eigen::GMRES<CscMatrix, FactorizationPreconditioner> gmres;
+    gmres.preconditioner().set(&lu_);
+    gmres.setMaxIterations(reuse_.max_iterations);
+    gmres.set_restart(reuse_.max_iterations);
+    // GMRES stops on the preconditioned residual; the true one is checked below.
+    gmres.setTolerance(reuse_.tolerance);
+    gmres.compute(a);
+    Eigen::VectorXd solution = gmres.solve(rhs);
+    report.krylov_iterations = static_cast<int>(gmres.iterations());
+    const double b_norm = rhs.norm();
+    report.relative_residual = b_norm > 0 ? (rhs - a * solution).norm() / b_norm : 0.0;
+    report.solve_seconds = seconds_since(start);
+    if (report.relative_residual <= reuse_.max_relative_residual) {
+      Eigen::Map<Eigen::VectorXd>(x.data(), n) = solution;
+      stale_ = report.krylov_iterations > reuse_.refactor_after;
+      return report;
+    }
+  }
+  auto start = Clock::now();
+  lu_.factor(values);
+  ++factorizations_;
+  stale_ = false;
+  report.factored = true;
+  report.factor_seconds = seconds_since(start);
+  start = Clock::now();
+  lu_.solve(b, x);
+  report.solve_seconds += seconds_since(start);
+  return report;
+}
+
+}  // namespace cosim::fluid
