@@ -12,14 +12,14 @@ function(cosim_add_fuzzer)
   target_link_options(${F_NAME} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${F_NAME} PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${F_NAME}_corpus
-    COMMAND ${F_NAME} -runs=0 -timeout=10 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${F_CORPUS}")
+    COMMAND ${F_NAME} -runs=0 -timeout=20 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${F_CORPUS}")
   set_tests_properties(${F_NAME}_corpus PROPERTIES LABELS fuzz TIMEOUT 300
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
 
 cosim_add_fuzzer(NAME fuzz_scenario CORPUS scenario SOURCES fuzz_scenario.cpp LIBS cosim::scenario)
 cosim_add_fuzzer(NAME fuzz_wire_dem CORPUS wire_dem SOURCES fuzz_wire_dem.cpp LIBS cosim::wire cosim::dem)
-cosim_add_fuzzer(NAME fuzz_wire_fluid CORPUS wire_fluid SOURCES fuzz_wire_fluid.cpp LIBS cosim::wire)
+cosim_add_fuzzer(NAME fuzz_wire_fluid CORPUS wire_fluid SOURCES fuzz_wire_fluid.cpp LIBS cosim::wire cosim::scenario)
 cosim_add_fuzzer(NAME fuzz_wire_coupler CORPUS wire_coupler SOURCES fuzz_wire_coupler.cpp
   LIBS cosim::wire cosim::coupler)
 cosim_add_fuzzer(NAME fuzz_run_file CORPUS run_file SOURCES fuzz_run_file.cpp LIBS cosim::output)

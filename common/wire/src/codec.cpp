@@ -299,7 +299,13 @@ Setup get(const pb::Setup& p, const Checker& check) {
   m.particles.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const auto begin = p.offsets(i), end = p.offsets(i + 1);
-    if (end < begin + 3)
+    // Offsets non-decreasing and within the vertices before any vertex is read, and the count in 64 bits: with
+    // offsets near 2^32, begin + 3 wrapped and a vertex far past the end was read (found by fuzz_wire_dem).
+    if (end < begin || end > static_cast<std::uint32_t>(p.vertex_x_size()))
+      check.fail("offsets[" + std::to_string(i + 1) + "] = " + std::to_string(end) + " is not between offsets[" +
+                 std::to_string(i) + "] = " + std::to_string(begin) + " and the " +
+                 std::to_string(p.vertex_x_size()) + " vertices");
+    if (std::uint64_t{end} < std::uint64_t{begin} + 3)
       check.fail("particle " + std::to_string(p.ids(i)) + ": outline has " +
                  std::to_string(static_cast<long>(end) - static_cast<long>(begin)) + " vertices, needs >= 3");
     auto& shape = m.particles[i];
