@@ -1,5 +1,6 @@
 # Wide system, tapping of the whole boundary, immersed (paper Sec. 7.2, Fig. 10).
 #   build/bin/coupler run scenarios/paper/wide-all-immersed.yaml
+#   (not run in full yet: ~26,000 fluid steps; docs/reproduction.md has the first-pulse run and its command)
 # Amplitude 0.8 m/s: the dry wide bottom-tapped run then gives the paper's mean acceleration ratio (Sec. 6)
 # Γ̄ ≈ 17.3 in the lowest layer (calibration in docs/reproduction.md).
 # dt 1e-5 s (100 steps per pulse); the first pulse at 0.2 s: the reloaded packing (its tangential springs are not
@@ -12,4 +13,6 @@ tapping:   {walls: all, amplitude: 0.8, duration: 1.0e-3, period: 0.4, shape: ha
 particles: {from: ../prepared/wide.h5}
 output:    {file: wide-all-immersed.h5, interval: 1.0e-3, window: [0.198, 0.24], xdmf: false}
 fluid:     {density: 1000, viscosity: 1.0, core_ratio: 0.72, mesh_size: 2.0e-3, top: open}
-coupling:  {every: 10, forces: extrapolate, timeout: 600}   # a loaded machine: the first fluid step (mesh, factorization) can take minutes
+coupling:  {every: 10, forces: hold, timeout: 600}
+# every 10 (fluid step 1e-4 s, 10 per pulse) with held loads: stable through a pulse; extrapolated loads blew up
+# (docs/reproduction.md). timeout: on a loaded machine the first fluid step (mesh, factorization) takes minutes.
