@@ -23,7 +23,7 @@ def centre_of_mass(curves: dict, path, zoom_after: float | None = None):
         axes[1, 0].set_xlabel("t [s]")
         axes[1, 0].set_ylabel("zoom")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
@@ -69,7 +69,7 @@ def pulse_acceleration(accels: dict, g: float, path, wall=None):
     ax.set_ylabel("a / g")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
@@ -83,16 +83,22 @@ def friction_energy(mu, energy, fit, path):
     ax.set_ylabel("final potential energy [J/m]")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
-def snapshot(run, frame: int, path, box=None):
-    """The packing at one frame, particles coloured by speed; the pore mesh underneath when stored."""
-    fig, ax = plt.subplots(figsize=(5, 6))
+def snapshot(run, frame: int, path, box=None, fluid=None):
+    """The packing at one frame, particles coloured by speed; underneath, when given (runfile.FluidFrame), the
+    pore mesh of that frame coloured by the fluid speed, else the first stored pore mesh when there is one."""
+    fig, ax = plt.subplots(figsize=(6.5 if fluid is not None else 5, 6))
     nodes = run.extra.get("/fluid/mesh/nodes")
     tris = run.extra.get("/fluid/mesh/triangles")
-    if nodes is not None and tris is not None and nodes.ndim == 2:
+    if fluid is not None and len(fluid.triangles):
+        speed_f = np.linalg.norm(fluid.velocity, axis=1)
+        tc = ax.tripcolor(fluid.nodes[:, 0], fluid.nodes[:, 1], fluid.triangles, speed_f, shading="gouraud",
+                          cmap="Blues")
+        fig.colorbar(tc, ax=ax, label="fluid |u| [m/s]")
+    elif nodes is not None and tris is not None and nodes.ndim == 2:
         ax.triplot(nodes[:, 0], nodes[:, 1], tris[:, :3], lw=0.2, color="0.6")
     polys = [run.world_polygon(frame, i) for i in range(run.particle_count)]
     speed = np.linalg.norm(run.velocity[frame], axis=1)
@@ -105,5 +111,5 @@ def snapshot(run, frame: int, path, box=None):
     ax.set_aspect("equal")
     ax.set_title(f"t = {run.frame_time[frame]:.4f} s")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=100)
     plt.close(fig)

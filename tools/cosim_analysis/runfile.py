@@ -90,3 +90,29 @@ def read_run(path) -> Run:
             if name in f:
                 run.extra[name] = f[name][()]
     return run
+
+
+@dataclass
+class FluidFrame:
+    nodes: np.ndarray        # (K, 2) m, the P1 vertices of the pore mesh at this frame (moved with the cores)
+    triangles: np.ndarray    # (T, 3) 0-based corner indices into nodes
+    velocity: np.ndarray     # (K, 2) m/s
+    pressure: np.ndarray     # (K,) Pa
+
+
+def read_fluid_frame(path, frame: int) -> FluidFrame | None:
+    """The fluid fields of one frame of a coupled run file (docs/output.md `/fluid`), or None without a fluid.
+    Node fields are ragged per frame; the triangles are those of the mesh version the frame used."""
+    path = Path(path)
+    with h5py.File(path, "r") as f:
+        if "/fluid/velocity" not in f or "/fluid/frame_mesh" not in f:
+            return None
+        n = int(f["/frames"].attrs.get("count", len(f["/frames/time"])))
+        k = frame % n
+        no, vo, po = (f[f"/fluid/{name}_offsets"][()] for name in ("nodes", "velocity", "pressure"))
+        version = int(f["/fluid/frame_mesh"][k])
+        to = f["/fluid/mesh/triangles_offsets"][()]
+        tris = f["/fluid/mesh/triangles"][to[version]:to[version + 1]][:, :3]
+        return FluidFrame(nodes=f["/fluid/nodes"][no[k]:no[k + 1]], triangles=tris.astype(np.int64),
+                          velocity=f["/fluid/velocity"][vo[k]:vo[k + 1]],
+                          pressure=f["/fluid/pressure"][po[k]:po[k + 1]])
