@@ -7,6 +7,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 from cosim_analysis import measures  # noqa: E402
+from cosim_analysis.runfile import read_fluid_frame  # noqa: E402
 
 
 class ShockFront(unittest.TestCase):
@@ -167,6 +168,33 @@ class Pulses(unittest.TestCase):
 
     def test_sound_speed(self):
         self.assertAlmostEqual(measures.continuum_sound_speed(1.0e6, 5000.0), 14.142135623730951, places=12)
+
+
+class FluidFrame(unittest.TestCase):
+    def test_ragged_fields_and_mesh_versions(self):
+        # Two frames on two mesh versions (a re-mesh between them): frame 1's fields are the second block of
+        # every ragged field, its triangles those of mesh version 1 (docs/output.md, /fluid).
+        import tempfile
+        import h5py
+        with tempfile.TemporaryDirectory() as d:
+            path = Path(d) / "run.h5"
+            with h5py.File(path, "w") as f:
+                f.create_dataset("/frames/time", data=[0.0, 1e-3, 2e-3])
+                f["/frames"].attrs["count"] = 2          # a third row not yet committed
+                f.create_dataset("/fluid/frame_mesh", data=[0, 1, 1])
+                f.create_dataset("/fluid/mesh/triangles", data=[[0, 1, 2, 9, 9, 9], [0, 2, 3, 9, 9, 9],
+                                                                [1, 2, 3, 9, 9, 9]])
+                f.create_dataset("/fluid/mesh/triangles_offsets", data=[0, 1, 3])
+                nodes = np.arange(14.0).reshape(7, 2)     # 3 nodes in frame 0, 4 in frame 1
+                for name, data in (("nodes", nodes), ("velocity", -nodes), ("pressure", np.arange(7.0))):
+                    f.create_dataset(f"/fluid/{name}", data=data)
+                    f.create_dataset(f"/fluid/{name}_offsets", data=[0, 3, 7])
+            frame = read_fluid_frame(path, -1)             # the last committed frame is frame 1
+            self.assertEqual(frame.nodes.tolist(), nodes[3:].tolist())
+            self.assertEqual(frame.velocity.tolist(), (-nodes[3:]).tolist())
+            self.assertEqual(frame.pressure.tolist(), [3.0, 4.0, 5.0, 6.0])
+            self.assertEqual(frame.triangles.tolist(), [[0, 2, 3], [1, 2, 3]])
+            self.assertEqual(read_fluid_frame(path, 0).triangles.tolist(), [[0, 1, 2]])
 
 
 if __name__ == "__main__":
