@@ -3,6 +3,7 @@
 add_library(cosim_coupler
   src/coupled_run.cpp
   src/fluid_load_schedule.cpp
+  src/interface_relaxation.cpp
   src/run_command.cpp
   src/run_recorder.cpp
   src/solver_link.cpp

@@ -2,6 +2,7 @@
 
 #include "cosim/geometry/polygon.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -54,6 +55,12 @@ void CoupledRun::start() {
   walls_ = dem_setup_.walls;
   time_ = dem_setup_.start_time;
   observer_.on_setup(dem_setup_);
+  load_scale_.clear();
+  for (const auto& p : dem_setup_.particles) {
+    double r = 0.0;
+    for (const auto& v : p.outline) r = std::max(r, v.norm());
+    load_scale_.push_back(r);
+  }
 
   if (fluid_) {
     auto fluid_hello = hello;
@@ -75,14 +82,43 @@ void CoupledRun::start() {
 
 bool CoupledRun::finished() const { return time_ >= dem_setup_.end_time - 0.5 * dem_setup_.dt; }
 
-void CoupledRun::solve_fluid() {
-  const double dt_fluid = every_ * dem_setup_.dt;
+namespace {
+
+/// The loads as one vector (fx, fy, torque / radius_i) per particle, N/m (interface_relaxation.hpp).
+std::vector<double> packed(const std::vector<wire::Load>& loads, const std::vector<double>& radius) {
+  std::vector<double> out;
+  out.reserve(3 * loads.size());
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    out.push_back(loads[i].force.x());
+    out.push_back(loads[i].force.y());
+    out.push_back(loads[i].torque / radius[i]);
+  }
+  return out;
+}
+
+std::vector<wire::Load> unpacked(const std::vector<double>& x, const std::vector<double>& radius) {
+  std::vector<wire::Load> out(radius.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {{x[3 * i], x[3 * i + 1]}, x[3 * i + 2] * radius[i]};
+  return out;
+}
+
+std::vector<wire::Load> totals(const std::vector<wire::FluidLoad>& loads) {
+  std::vector<wire::Load> out;
+  out.reserve(loads.size());
+  for (const auto& l : loads) out.push_back(l.total());
+  return out;
+}
+
+}  // namespace
+
+wire::StepReply CoupledRun::fluid_step(bool repeat, double dt_fluid) {
   wire::StepRequest request;
   request.step = fluid_step_;
   request.time = time_ - dt_fluid;
   request.dt = dt_fluid;
   request.walls = walls_;
   request.states = states_;
+  request.repeat = repeat;
   const auto t0 = Clock::now();
   auto reply = fluid_->request<wire::StepReply>(request);
   const double round_trip = seconds_since(t0);
@@ -95,38 +131,118 @@ void CoupledRun::solve_fluid() {
   seconds_.fluid += reply.seconds.compute;
   seconds_.mesh += reply.seconds.mesh;
   seconds_.messaging += std::max(0.0, round_trip - reply.seconds.compute - reply.seconds.mesh);
-  remeshes_ += reply.remeshes;
+  return reply;
+}
+
+void CoupledRun::accept_fluid(wire::StepReply reply) {
+  remeshes_ += reply.remeshes;  // of the accepted (last) iteration only: a repeat restores the mesh before it
   fluid_loads_ = std::move(reply.loads);
-  FluidSample sample{time_, {}};
-  sample.loads.reserve(fluid_loads_.size());
-  for (const auto& l : fluid_loads_) sample.loads.push_back(l.total());
-  schedule_.push(std::move(sample));
+  schedule_.push({time_, totals(fluid_loads_)});
   ++fluid_step_;
 }
 
-void CoupledRun::advance() {
-  if (fluid_ && step_ % static_cast<std::uint64_t>(every_) == 0 && step_ > 0) solve_fluid();
+void CoupledRun::dem_steps(std::uint32_t substeps, std::vector<wire::Load> loads, std::vector<wire::Load> slopes,
+                           bool repeat) {
   wire::StepRequest request;
   request.step = step_;
   request.time = time_;
   request.dt = dem_setup_.dt;
-  if (fluid_) request.loads = schedule_.loads_at(time_ + dem_setup_.dt);
+  request.substeps = substeps;
+  request.repeat = repeat;
+  request.loads = std::move(loads);
+  if (substeps > 1) request.load_slopes = std::move(slopes);
   const auto t0 = Clock::now();
   auto reply = dem_.request<wire::StepReply>(request);
   const double round_trip = seconds_since(t0);
-  check_dem_reply(reply, time_ + dem_setup_.dt);
+  ++dem_requests_;
+  check_dem_reply(reply, time_ + substeps * dem_setup_.dt, step_);
   seconds_.dem += reply.seconds.compute;
   seconds_.messaging += std::max(0.0, round_trip - reply.seconds.compute);
   states_ = std::move(reply.states);
   walls_ = std::move(reply.walls);
   time_ = reply.time;
-  ++step_;
+  step_ += substeps;
+}
+
+std::uint32_t CoupledRun::steps_in_request() const {
+  if (!fluid_) return 1;
+  const auto k = static_cast<std::uint64_t>(every_);
+  const double dt = dem_setup_.dt;
+  // Steps left to the end time (the last one within half a step of it).
+  const auto left = static_cast<std::uint64_t>(std::max(1.0, std::floor((dem_setup_.end_time - time_) / dt + 0.5)));
+  if (scenario_.coupling.scheme == scenario::CouplingScheme::implicit_iterated)
+    return static_cast<std::uint32_t>(std::min(k, left));  // a coupled step is one fluid step: never cut for output
+  const std::uint64_t to_solve = std::min(k - step_ % k, left);
+  for (std::uint64_t m = 1; m < to_solve; ++m) {
+    const double t = time_ + static_cast<double>(m) * dt;
+    if (observer_.frame_due(step_ + m, t, t >= dem_setup_.end_time - 0.5 * dt)) return static_cast<std::uint32_t>(m);
+  }
+  return static_cast<std::uint32_t>(to_solve);
+}
+
+void CoupledRun::advance() {
+  if (!fluid_) {
+    dem_steps(1, {}, {}, false);
+  } else if (scenario_.coupling.scheme == scenario::CouplingScheme::implicit_iterated) {
+    advance_implicit(steps_in_request());
+  } else {
+    if (step_ % static_cast<std::uint64_t>(every_) == 0 && step_ > 0) solve_fluid();
+    const auto substeps = steps_in_request();
+    dem_steps(substeps, schedule_.loads_at(time_ + dem_setup_.dt), schedule_.slopes(), false);
+  }
   report_state();
 }
 
-void CoupledRun::check_dem_reply(const wire::StepReply& reply, double expected_time) const {
-  const std::string where = " in step " + std::to_string(step_);
-  if (reply.step != step_)
+void CoupledRun::advance_implicit(std::uint32_t substeps) {
+  start_states_ = states_;
+  start_walls_ = walls_;
+  start_time_ = time_;
+  start_step_ = step_;
+  const double dt = dem_setup_.dt, span = substeps * dt;
+  const auto start_loads = totals(fluid_loads_);  // F(t_n)
+  // Predictor F_0: the explicit scheme's load at the end of the step.
+  std::vector<double> x = packed(schedule_.loads_at(time_ + span), load_scale_);
+  AitkenRelaxation relaxation(omega_, scenario_.coupling.tolerance);
+  for (int i = 0;; ++i) {
+    if (i == scenario_.coupling.max_iterations)
+      throw SolverFailed("implicit coupling: the coupled step " + std::to_string(start_step_) + " (t = " +
+                         std::to_string(start_time_) + " s) did not converge in " + std::to_string(i) +
+                         " sub-iterations: load residual " + std::to_string(relaxation.residual_ratio()) +
+                         " of the loads, coupling.tolerance = " + std::to_string(scenario_.coupling.tolerance));
+    const bool repeat = i > 0;
+    if (repeat) {
+      states_ = start_states_;
+      walls_ = start_walls_;
+      time_ = start_time_;
+      step_ = start_step_;
+    }
+    // The m-th DEM step (m = 1..substeps) applies F(t_n) + m/substeps·(F_i − F(t_n)): linear in time.
+    const auto end_loads = unpacked(x, load_scale_);
+    std::vector<wire::Load> first(end_loads.size()), slopes(end_loads.size());
+    for (std::size_t p = 0; p < end_loads.size(); ++p) {
+      slopes[p].force = (end_loads[p].force - start_loads[p].force) / span;
+      slopes[p].torque = (end_loads[p].torque - start_loads[p].torque) / span;
+      first[p].force = start_loads[p].force + dt * slopes[p].force;
+      first[p].torque = start_loads[p].torque + dt * slopes[p].torque;
+    }
+    dem_steps(substeps, std::move(first), std::move(slopes), repeat);
+    auto reply = fluid_step(repeat, span);
+    ++counts_.iterations;
+    if (relaxation.update(x, packed(totals(reply.loads), load_scale_))) {
+      accept_fluid(std::move(reply));
+      break;
+    }
+  }
+  ++counts_.steps;
+  counts_.max_per_step = std::max(counts_.max_per_step, relaxation.iterations());
+  counts_.last_omega = relaxation.omega();
+  // The next step starts from this step's factor (the coupled problem changes slowly), kept in (0, 1].
+  omega_ = std::clamp(relaxation.omega(), 0.05, 1.0);
+}
+
+void CoupledRun::check_dem_reply(const wire::StepReply& reply, double expected_time, std::uint64_t expected_step) const {
+  const std::string where = " in step " + std::to_string(expected_step);
+  if (reply.step != expected_step)
     throw SolverFailed("the dem solver answered step " + std::to_string(reply.step) + where);
   if (reply.states.size() != dem_setup_.particles.size())
     throw SolverFailed("the dem solver sent " + std::to_string(reply.states.size()) + " particle states" + where +
@@ -137,7 +253,7 @@ void CoupledRun::check_dem_reply(const wire::StepReply& reply, double expected_t
                          std::to_string(i) + where + ", its Setup had " + std::to_string(dem_setup_.particles[i].id));
   if (std::abs(reply.time - expected_time) > 1e-9 * std::max(1.0, std::abs(expected_time)))
     throw SolverFailed("the dem solver is at t = " + std::to_string(reply.time) + " s after step " +
-                       std::to_string(step_) + ", expected t = " + std::to_string(expected_time) + " s");
+                       std::to_string(expected_step) + ", expected t = " + std::to_string(expected_time) + " s");
 }
 
 void CoupledRun::report_state() {

@@ -25,4 +25,16 @@ std::vector<wire::Load> FluidLoadSchedule::loads_at(double time) const {
   return out;
 }
 
+std::vector<wire::Load> FluidLoadSchedule::slopes() const {
+  assert(latest_);
+  std::vector<wire::Load> out(latest_->loads.size());
+  if (mode_ == scenario::CouplingForces::hold || !previous_) return out;
+  const double span = latest_->time - previous_->time;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].force = (latest_->loads[i].force - previous_->loads[i].force) / span;
+    out[i].torque = (latest_->loads[i].torque - previous_->loads[i].torque) / span;
+  }
+  return out;
+}
+
 }  // namespace cosim::coupler

@@ -224,6 +224,12 @@ int run(const RunCommand& command) {
     summary.extra["fluid_steps"] = run->fluid_steps();
     summary.extra["remeshes"] = run->remeshes();
     summary.extra["coupling_every"] = scenario.coupling.every;
+    summary.extra["dem_requests"] = run->dem_requests();
+    if (scenario.coupling.scheme == scenario::CouplingScheme::implicit_iterated) {
+      const auto& c = run->iteration_counts();
+      summary.extra["implicit"] = {{"steps", c.steps}, {"iterations", c.iterations},
+                                   {"max_per_step", c.max_per_step}, {"last_omega", c.last_omega}};
+    }
     summary.extra["exit_code"] = exit_code;
   }
   if (command.json)

@@ -1,12 +1,15 @@
 // The DEM's side of the coupling: cosim.proto requests -> Simulation (simulation.hpp).
 //   Hello        -> build the Simulation from the scenario (exactly as `dem run` does); reply the Handshake
 //                   and the Setup: body-frame outlines about the centroid, masses, inertias, dt, initial state
-//   StepRequest  -> set_external_loads (only when the request carries loads: a dry run then steps exactly like
-//                   `dem run`), one Gear BDF2 step, reply the states and wall velocities at the new time
+//   StepRequest  -> `substeps` Gear BDF2 steps, the m-th with set_external_loads(loads + (m − 1)·dt·load_slopes)
+//                   (only when the request carries loads: a dry run then steps exactly like `dem run`); reply the
+//                   states and wall velocities at the new time. With `repeat` (implicit coupling) the state from
+//                   before the last request is restored first; it is kept only when coupling.scheme is implicit.
 #include "serve.hpp"
 
 #include "cosim/dem/from_scenario.hpp"
 #include "cosim/dem/simulation.hpp"
+#include "cosim/dem/simulation_state.hpp"
 #include "cosim/scenario/loader.hpp"
 #include "cosim/version.hpp"
 #include "cosim/wire/solver_server.hpp"
@@ -38,6 +41,7 @@ class DemServer final : public wire::SolverBackend {
   Started start(const wire::Hello& hello) override {
     const auto s = scenario::parse_scenario(hello.scenario_yaml, hello.scenario_name);
     sim_.emplace(particles_from(s), parameters_from(s));
+    keep_start_state_ = s.coupling.scheme == scenario::CouplingScheme::implicit_iterated;
     wire::Setup setup;
     setup.box = {s.box.width, s.box.height, s.box.lid};
     setup.dt = sim_->dt();
@@ -64,17 +68,34 @@ class DemServer final : public wire::SolverBackend {
     if (std::abs(request.dt - sim_->dt()) > 1e-12 * sim_->dt())
       throw wire::InvalidRequest("StepRequest dt = " + std::to_string(request.dt) + " s, the DEM steps with dt = " +
                                std::to_string(sim_->dt()) + " s");
-    if (!request.loads.empty()) {
-      if (request.loads.size() != forces_.size())
-        throw std::runtime_error("StepRequest has loads for " + std::to_string(request.loads.size()) + " of " +
+    if (!request.loads.empty() && request.loads.size() != forces_.size())
+      throw wire::InvalidRequest("StepRequest has loads for " + std::to_string(request.loads.size()) + " of " +
                                  std::to_string(forces_.size()) + " particles");
-      for (std::size_t i = 0; i < forces_.size(); ++i) {
-        forces_[i] = request.loads[i].force;
-        torques_[i] = request.loads[i].torque;
-      }
-      sim_->set_external_loads(forces_, torques_);
+    if (request.repeat) {
+      if (!start_state_ || request.step != last_step_)
+        throw wire::InvalidRequest("StepRequest repeats step " + std::to_string(request.step) +
+                                   (start_state_ ? ", the last step was " + std::to_string(last_step_)
+                                                 : ", but no step is kept to repeat (coupling.scheme is not implicit)"));
+      sim_->restore(*start_state_);
+    } else if (keep_start_state_) {
+      start_state_ = sim_->state();
     }
-    sim_->step();  // BlowUpError names the step, particle and a smaller dt: it reaches the coupler as an Error
+    last_step_ = request.step;
+    for (std::uint32_t m = 0; m < request.substeps; ++m) {
+      if (!request.loads.empty()) {
+        const double s = m * sim_->dt();  // the m-th step (from 0) applies loads + s·slopes
+        for (std::size_t i = 0; i < forces_.size(); ++i) {
+          forces_[i] = request.loads[i].force;
+          torques_[i] = request.loads[i].torque;
+          if (!request.load_slopes.empty()) {
+            forces_[i] += s * request.load_slopes[i].force;
+            torques_[i] += s * request.load_slopes[i].torque;
+          }
+        }
+        sim_->set_external_loads(forces_, torques_);
+      }
+      sim_->step();  // BlowUpError names the step, particle and a smaller dt: it reaches the coupler as an Error
+    }
     wire::StepReply reply;
     reply.step = request.step;
     reply.time = sim_->time();
@@ -86,6 +107,9 @@ class DemServer final : public wire::SolverBackend {
 
  private:
   std::optional<Simulation> sim_;
+  bool keep_start_state_ = false;             ///< implicit coupling: steps may be repeated
+  std::optional<SimulationState> start_state_;  ///< before the last request's steps
+  std::uint64_t last_step_ = 0;
   std::vector<Eigen::Vector2d> forces_;
   std::vector<double> torques_;
 };
@@ -98,12 +122,17 @@ void register_serve_command(CLI::App& app, int& exit_code) {
     std::string endpoint;
     long parent_pid = 0;
     double idle_timeout = 600.0;
+    wire::ServeOptions wire;  // size limit and CURVE key files (solver_server.hpp)
   };
   auto options = std::make_shared<Options>();
   serve->add_option("endpoint", options->endpoint, "ZeroMQ endpoint to bind")->required();
   serve->add_option("--parent-pid", options->parent_pid, "exit when this process (the coupler) is gone");
   serve->add_option("--idle-timeout", options->idle_timeout, "seconds to wait for the coupler's next message")
       ->check(CLI::PositiveNumber);
+  serve->add_option("--max-message-bytes", options->wire.max_message_bytes, "largest message accepted, bytes")
+      ->check(CLI::Range(4096L, 2147483647L));
+  serve->add_option("--curve-secret", options->wire.curve_secret, "this solver's CURVE key (NAME.key_secret)");
+  serve->add_option("--curve-allow", options->wire.curve_allow, "a coupler's public key (NAME.key) or a folder of them");
   serve->callback([options, &exit_code] {
     DemServer server;
     wire::ServeOptions serve_options = options->wire;
@@ -114,8 +143,3 @@ void register_serve_command(CLI::App& app, int& exit_code) {
 }
 
 }  // namespace cosim::dem::app
-    wire::ServeOptions wire;  // size limit and CURVE key files (solver_server.hpp)
-  serve->add_option("--max-message-bytes", options->wire.max_message_bytes, "largest message accepted, bytes")
-      ->check(CLI::Range(4096L, 2147483647L));
-  serve->add_option("--curve-secret", options->wire.curve_secret, "this solver's CURVE key (NAME.key_secret)");
-  serve->add_option("--curve-allow", options->wire.curve_allow, "a coupler's public key (NAME.key) or a folder of them");

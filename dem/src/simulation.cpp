@@ -95,6 +95,15 @@ void Simulation::set_external_loads(std::span<const Vec2> forces, std::span<cons
     throw std::invalid_argument("DEM: external loads for " + std::to_string(forces.size()) + " forces and " +
                                 std::to_string(torques.size()) + " torques, but there are " +
                                 std::to_string(particles_.size()) + " particles");
+  // Before the first step the Nordsieck r2 = dt²/2·a(0) of the constructor holds the old loads: add the change,
+  // so the first step starts from the acceleration with the new loads (else a one-off O(dt) error).
+  if (step_count_ == 0) {
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      const double h = 0.5 * dt_ * dt_;
+      state_[i].r2.head<2>() += h * (forces[i] - external_force_[i]) / particles_[i].mass;
+      state_[i].r2[2] += h * (torques[i] - external_torque_[i]) / particles_[i].inertia;
+    }
+  }
   std::copy(forces.begin(), forces.end(), external_force_.begin());
   std::copy(torques.begin(), torques.end(), external_torque_.begin());
 }

@@ -1,7 +1,8 @@
 // The fluid's side of the coupling: cosim.proto requests -> PoreFlow (pore_flow.hpp).
 //   Hello        -> read the scenario's fluid section (PoreFlowConfig)
 //   Setup        -> mesh the pore space around the cores at their initial poses
-//   StepRequest  -> PoreFlow::advance to the poses and velocities of the request; reply the per-core loads,
+//   StepRequest  -> PoreFlow::advance to the poses and velocities of the request (with `repeat`, implicit
+//                   coupling, first restore the snapshot taken before the last step); reply the per-core loads,
 //                   pressure part eq. (6) and viscous part eqs. (7)-(8), torques about the core centroid (which
 //                   is the particle's centre of mass: the core is the outline scaled about it)
 //   FrameRequest -> mesh vertices, triangles, velocity and pressure at the vertices
@@ -9,6 +10,7 @@
 
 #include "cosim/fluid/pore_flow.hpp"
 #include "cosim/fluid/pore_flow_scenario.hpp"
+#include "cosim/fluid/pore_flow_state.hpp"
 #include "cosim/scenario/loader.hpp"
 #include "cosim/version.hpp"
 #include "cosim/wire/solver_server.hpp"
@@ -41,6 +43,7 @@ class PoreFlowServer final : public wire::SolverBackend {
     const auto s = scenario::parse_scenario(hello.scenario_yaml, hello.scenario_name);
     if (!s.fluid) throw std::runtime_error(hello.scenario_name + ": no fluid section: nothing for the fluid to do");
     config_ = pore_flow_config(s);
+    keep_start_state_ = s.coupling.scheme == scenario::CouplingScheme::implicit_iterated;
     wire::Handshake h;
     h.solver_name = "cosim-fluid";
     h.solver_version = std::string(cosim::kVersion) + " (" + cosim::kGitRevision + ")";
@@ -74,6 +77,17 @@ class PoreFlowServer final : public wire::SolverBackend {
       velocities[i] = request.states[i].velocity;
       angular[i] = request.states[i].angular_velocity;
     }
+    if (request.repeat) {
+      if (!start_state_ || request.step != last_step_)
+        throw wire::InvalidRequest("StepRequest repeats step " + std::to_string(request.step) +
+                                   (start_state_ ? ", the last step was " + std::to_string(last_step_)
+                                                 : ", but no step is kept to repeat (coupling.scheme is not implicit)"));
+      flow_->restore(*start_state_);
+      remeshes_ = flow_->remesh_count();
+    } else if (keep_start_state_) {
+      start_state_ = flow_->snapshot();
+    }
+    last_step_ = request.step;
     const auto poses = poses_of(request.states);
     const auto result = flow_->advance(request.dt, poses, velocities, angular, walls_from(request.walls));
     if (!result.converged)
@@ -123,6 +137,9 @@ class PoreFlowServer final : public wire::SolverBackend {
 
   PoreFlowConfig config_;
   std::unique_ptr<PoreFlow> flow_;
+  bool keep_start_state_ = false;               ///< implicit coupling: steps may be repeated
+  std::optional<PoreFlowState> start_state_;    ///< before the last step
+  std::uint64_t last_step_ = 0;
   int remeshes_ = 0;
 };
 
@@ -134,12 +151,17 @@ void register_serve_command(CLI::App& app) {
     std::string endpoint;
     long parent_pid = 0;
     double idle_timeout = 600.0;
+    wire::ServeOptions wire;  // size limit and CURVE key files (solver_server.hpp)
   };
   auto options = std::make_shared<Options>();
   serve->add_option("endpoint", options->endpoint, "ZeroMQ endpoint to bind")->required();
   serve->add_option("--parent-pid", options->parent_pid, "exit when this process (the coupler) is gone");
   serve->add_option("--idle-timeout", options->idle_timeout, "seconds to wait for the coupler's next message")
       ->check(CLI::PositiveNumber);
+  serve->add_option("--max-message-bytes", options->wire.max_message_bytes, "largest message accepted, bytes")
+      ->check(CLI::Range(4096L, 2147483647L));
+  serve->add_option("--curve-secret", options->wire.curve_secret, "this solver's CURVE key (NAME.key_secret)");
+  serve->add_option("--curve-allow", options->wire.curve_allow, "a coupler's public key (NAME.key) or a folder of them");
   serve->callback([options] {
     PoreFlowServer server;
     wire::ServeOptions serve_options = options->wire;
@@ -151,8 +173,3 @@ void register_serve_command(CLI::App& app) {
 }
 
 }  // namespace cosim::fluid::app
-    wire::ServeOptions wire;  // size limit and CURVE key files (solver_server.hpp)
-  serve->add_option("--max-message-bytes", options->wire.max_message_bytes, "largest message accepted, bytes")
-      ->check(CLI::Range(4096L, 2147483647L));
-  serve->add_option("--curve-secret", options->wire.curve_secret, "this solver's CURVE key (NAME.key_secret)");
-  serve->add_option("--curve-allow", options->wire.curve_allow, "a coupler's public key (NAME.key) or a folder of them");

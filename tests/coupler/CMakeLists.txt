@@ -1,7 +1,10 @@
 # The coupler: unit tests of its pure parts, and system tests that run the `coupler` executable against the
 # drag-law fluid and tiny fake DEMs (fake_dem.cpp) that die or hang on purpose.
 cosim_add_test(NAME test_coupler_units SOURCES test_fluid_load_schedule.cpp test_output_schedule.cpp
+  test_coupling_keys.cpp test_interface_relaxation.cpp
   LIBS cosim::coupler LABELS unit TIMEOUT 30)
+# The DEM's side of the contract: loads set before the first step act from t = 0.
+cosim_add_test(NAME test_coupler_dem_loads SOURCES test_dem_external_loads.cpp LIBS cosim::dem LABELS unit TIMEOUT 30)
 
 # Fake DEM peers (no physics but gravity and the coupler's loads).
 foreach(variant "" _dies _hangs)
@@ -20,7 +23,15 @@ cosim_add_test(NAME test_coupler_with_dem SOURCES test_dry_identity.cpp test_sub
   LIBS cosim::coupler cosim::output LABELS verification TIMEOUT 180)
 add_dependencies(test_coupler_with_dem coupler drag_fluid dem)
 
+# The moving-boundary fluid directly (PoreFlow): the Galilean check of the ALE drag.
+cosim_add_test(NAME test_coupler_galilean SOURCES test_galilean.cpp LIBS cosim::fluid LABELS verification TIMEOUT 120)
+
 # With the FEM fluid (fluid serve): static buoyancy of the cores.
 cosim_add_test(NAME test_coupler_with_fluid SOURCES test_buoyancy.cpp coupler_harness.cpp
   LIBS cosim::coupler cosim::output LABELS verification TIMEOUT 120)
 add_dependencies(test_coupler_with_fluid coupler dem fluid)
+
+# Implicit coupling with the FEM fluid: the settling disk against Faxén's wall-corrected Stokes drag.
+cosim_add_test(NAME test_coupler_faxen SOURCES test_faxen.cpp coupler_harness.cpp
+  LIBS cosim::coupler cosim::output nlohmann_json::nlohmann_json LABELS verification TIMEOUT 200)
+add_dependencies(test_coupler_faxen coupler dem fluid)

@@ -54,21 +54,27 @@ class FakeDem final : public wire::SolverBackend {
     if (request.step == FAKE_DEM_HANG_AT_STEP) std::this_thread::sleep_for(std::chrono::hours(1));
 #endif
     const double dt = request.dt;
-    for (std::size_t i = 0; i < states_.size(); ++i) {
-      auto& s = states_[i];
-      const auto& shape = setup_.particles[i];
-      Eigen::Vector2d force = shape.mass * gravity_;
-      double torque = 0.0;
-      if (!request.loads.empty()) {
-        force += request.loads[i].force;
-        torque += request.loads[i].torque;
+    for (std::uint32_t m = 0; m < request.substeps; ++m) {  // the m-th sub-step's load: loads + m·dt·slopes
+      for (std::size_t i = 0; i < states_.size(); ++i) {
+        auto& s = states_[i];
+        const auto& shape = setup_.particles[i];
+        Eigen::Vector2d force = shape.mass * gravity_;
+        double torque = 0.0;
+        if (!request.loads.empty()) {
+          force += request.loads[i].force;
+          torque += request.loads[i].torque;
+          if (!request.load_slopes.empty()) {
+            force += m * dt * request.load_slopes[i].force;
+            torque += m * dt * request.load_slopes[i].torque;
+          }
+        }
+        s.velocity += dt * force / shape.mass;
+        s.angular_velocity += dt * torque / shape.inertia;
+        s.position += dt * s.velocity;
+        s.angle += dt * s.angular_velocity;
       }
-      s.velocity += dt * force / shape.mass;
-      s.angular_velocity += dt * torque / shape.inertia;
-      s.position += dt * s.velocity;
-      s.angle += dt * s.angular_velocity;
+      ++steps_;
     }
-    ++steps_;
     wire::StepReply reply;
     reply.step = request.step;
     reply.time = setup_.start_time + static_cast<double>(steps_) * setup_.dt;
@@ -95,10 +101,10 @@ int main(int argc, char** argv) {
     const std::string key = argv[i];
     if (key == "--parent-pid") options.parent_pid = std::atol(argv[i + 1]);
     if (key == "--idle-timeout") options.idle_timeout = std::chrono::milliseconds(static_cast<long>(std::atof(argv[i + 1]) * 1000));
+    if (key == "--max-message-bytes") options.max_message_bytes = std::strtoull(argv[i + 1], nullptr, 10);
+    if (key == "--curve-secret") options.curve_secret = argv[i + 1];
+    if (key == "--curve-allow") options.curve_allow.push_back(argv[i + 1]);
   }
   FakeDem dem;
   return wire::serve(argv[2], dem, options);
 }
-    if (key == "--max-message-bytes") options.max_message_bytes = std::strtoull(argv[i + 1], nullptr, 10);
-    if (key == "--curve-secret") options.curve_secret = argv[i + 1];
-    if (key == "--curve-allow") options.curve_allow.push_back(argv[i + 1]);

@@ -58,13 +58,19 @@ ChannelOptions channel_options_for(const ServeOptions& options) {
 }
 
 /// Applies one request; returns false after Shutdown. Throws InvalidRequest for a request refused unapplied.
-bool answer(Channel& channel, SolverBackend& backend, Message& request, std::uint64_t& next_step) {
+bool answer(Channel& channel, SolverBackend& backend, Message& request, std::uint64_t& next_step,
+            std::uint64_t& last_step) {
   if (auto* step = std::get_if<StepRequest>(&request)) {
-    if (step->step != next_step)
-      throw InvalidRequest("StepRequest for step " + std::to_string(step->step) + ", expected step " +
-                           std::to_string(next_step));
+    // In order: a request takes the steps next_step .. next_step + substeps − 1; a repeat (implicit coupling
+    // sub-iteration) redoes the last request's steps, so it carries the last request's step.
+    const std::uint64_t expected = step->repeat ? last_step : next_step;
+    if (step->step != expected || (step->repeat && next_step == 0))
+      throw InvalidRequest("StepRequest " + std::string(step->repeat ? "repeating step " : "for step ") +
+                           std::to_string(step->step) + ", expected step " + std::to_string(expected) +
+                           (step->repeat && next_step == 0 ? " (no step taken yet)" : ""));
     channel.send(backend.step(*step));
-    ++next_step;
+    last_step = step->step;
+    next_step = step->step + step->substeps;
   } else if (auto* setup = std::get_if<Setup>(&request)) {
     channel.send(backend.accept_setup(*setup));
   } else if (auto* frame = std::get_if<FrameRequest>(&request)) {
@@ -106,7 +112,8 @@ int serve(const std::string& endpoint, SolverBackend& backend, const ServeOption
   }
 
   std::optional<std::uint64_t> current_step;
-  std::uint64_t next_step = 0;  // StepRequests come in order 0, 1, 2, ...
+  std::uint64_t next_step = 0;  // StepRequests come in order 0, 1, 2, ... (by their substeps)
+  std::uint64_t last_step = 0;  // of the last StepRequest: what a repeat must carry
   bool started = false;
   try {
     for (;;) {
@@ -133,7 +140,7 @@ int serve(const std::string& endpoint, SolverBackend& backend, const ServeOption
           started = true;
           channel->send(start.handshake);
           if (start.setup) channel->send(*start.setup);
-        } else if (!answer(*channel, backend, request, next_step)) {
+        } else if (!answer(*channel, backend, request, next_step, last_step)) {
           return 0;
         }
       } catch (const InvalidRequest& e) {

@@ -7,9 +7,19 @@
 // where F̃ is held or extrapolated from the last two fluid solutions (fluid_load_schedule.hpp). The fluid is at
 // rest at t_0 − dt_f: its first solve is an impulsive start to the initial particle velocities.
 // Without a fluid (dry) only step 2 runs, with no loads: the DEM then computes exactly what `dem run` does.
+// With sub-cycling (k > 1) step 2 is one request for the k DEM steps up to the next fluid solve (or the next
+// output frame, if sooner): the DEM evaluates the held or extrapolated loads itself (StepRequest.load_slopes).
+//
+// coupling.scheme = implicit: a coupled step t_n -> t_{n+k} is iterated to its fixed point (interface_relaxation):
+//   F_0 = F̃(t_{n+k}) (the explicit scheme's load), then for i = 0, 1, ...:
+//   DEM:   k steps from its state at t_n with the loads interpolated linearly from F(t_n) to F_i   -> X_i, V_i
+//   fluid: one step t_n -> t_{n+k} from its state at t_n to X_i, V_i                               -> H(F_i)
+//   until |H(F_i) - F_i| <= tolerance·|H(F_i)|; every request after the first has `repeat` set, so each solver
+//   restores its start-of-step state first.
 #pragma once
 
 #include "cosim/coupler/fluid_load_schedule.hpp"
+#include "cosim/coupler/interface_relaxation.hpp"
 #include "cosim/coupler/run_observer.hpp"
 #include "cosim/coupler/solver_link.hpp"
 #include "cosim/scenario/scenario.hpp"
@@ -27,6 +37,14 @@ struct RunSeconds {
   double fluid = 0.0;
   double mesh = 0.0;
   double messaging = 0.0;
+};
+
+/// Sub-iterations of the implicit scheme (all zero for the explicit one).
+struct IterationCounts {
+  std::uint64_t steps = 0;       ///< implicit coupled steps taken
+  std::uint64_t iterations = 0;  ///< fluid solves (= DEM requests) in them
+  int max_per_step = 0;
+  double last_omega = 0.0;       ///< the Aitken factor of the last update
 };
 
 class CoupledRun {
@@ -50,13 +68,24 @@ class CoupledRun {
   std::uint64_t fluid_steps() const { return fluid_step_; }
   std::uint64_t remeshes() const { return remeshes_; }
   const RunSeconds& seconds() const { return seconds_; }
+  const IterationCounts& iteration_counts() const { return counts_; }
+  std::uint64_t dem_requests() const { return dem_requests_; }
   const std::vector<wire::ParticleState>& states() const { return states_; }
   const wire::Setup& dem_setup() const { return dem_setup_; }
 
  private:
-  void solve_fluid();
+  /// Fluid step to the current DEM state; `repeat`: redo the last one from its start state. Returns the loads.
+  wire::StepReply fluid_step(bool repeat, double dt_fluid);
+  /// Records a fluid solution at the current time as the latest one.
+  void accept_fluid(wire::StepReply reply);
+  void solve_fluid() { accept_fluid(fluid_step(false, every_ * dem_setup_.dt)); }
+  /// One DEM request for `substeps` steps; the m-th has the load loads + (m − 1)·dt·slopes. Updates the state.
+  void dem_steps(std::uint32_t substeps, std::vector<wire::Load> loads, std::vector<wire::Load> slopes, bool repeat);
+  /// DEM steps until the next fluid solve or output frame, whichever is first (at least 1).
+  std::uint32_t steps_in_request() const;
+  void advance_implicit(std::uint32_t substeps);
   void report_state();
-  void check_dem_reply(const wire::StepReply& reply, double expected_time) const;
+  void check_dem_reply(const wire::StepReply& reply, double expected_time, std::uint64_t expected_step) const;
 
   const scenario::Scenario& scenario_;
   SolverLink& dem_;
@@ -74,6 +103,15 @@ class CoupledRun {
   std::uint64_t fluid_step_ = 0;
   std::uint64_t remeshes_ = 0;
   RunSeconds seconds_;
+  IterationCounts counts_;
+  double omega_ = 0.5;  ///< Aitken factor the next implicit step starts from
+  std::vector<double> load_scale_;  ///< per particle: the bounding radius, m (torque / radius in the residual)
+  std::uint64_t dem_requests_ = 0;
+  // The DEM's state before the step being iterated (restored on a repeat by the solvers; kept here to resend).
+  std::vector<wire::ParticleState> start_states_;
+  std::vector<wire::WallVelocity> start_walls_;
+  double start_time_ = 0.0;
+  std::uint64_t start_step_ = 0;
 };
 
 /// The particle cores: each body-frame outline scaled about its centroid by `core_ratio` (paper Fig. 3).

@@ -30,6 +30,8 @@ class FluidLoadSchedule {
   bool empty() const { return !latest_; }
   /// F(t) as in the file comment. @pre !empty().
   std::vector<wire::Load> loads_at(double time) const;
+  /// dF/dt of loads_at (zero when held or with one solution), N/m/s and N·m/m/s. @pre !empty().
+  std::vector<wire::Load> slopes() const;
 
  private:
   scenario::CouplingForces mode_;

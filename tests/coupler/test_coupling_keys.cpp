@@ -1,0 +1,58 @@
+// The implicit-coupling keys of the scenario (coupling.scheme, tolerance, max_iterations): defaults, values, and
+// the file:line:col errors of bad values (scenarios/README.md documents them).
+#include "cosim/scenario/error.hpp"
+#include "cosim/scenario/loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace cosim::scenario {
+namespace {
+
+const std::string kBase = R"(time: {end: 0.5}
+box: {width: 0.06, height: 0.2}
+material: {density: 5000, young: 1.0e6}
+particles:
+  list:
+    - {vertices: [[-0.001, -0.001], [0.001, -0.001], [0.001, 0.001], [-0.001, 0.001]], position: [0.03, 0.01]}
+)";
+
+std::string error_of(const std::string& coupling) {
+  try {
+    (void)parse_scenario(kBase + coupling, "test.yaml");
+  } catch (const ScenarioError& error) {
+    return error.what();
+  }
+  return "<no error>";
+}
+
+TEST(CouplingKeys, DefaultsAreTheExplicitScheme) {
+  const auto s = parse_scenario(kBase, "test.yaml");
+  EXPECT_EQ(s.coupling.scheme, CouplingScheme::explicit_staggered);
+  EXPECT_EQ(s.coupling.tolerance, 1e-6);
+  EXPECT_EQ(s.coupling.max_iterations, 50);
+}
+
+TEST(CouplingKeys, ImplicitSchemeWithItsSettingsSurvivesTheResolvedYaml) {
+  const auto s = parse_scenario(kBase + "coupling: {scheme: implicit, tolerance: 1.0e-8, max_iterations: 12}\n",
+                                "test.yaml");
+  EXPECT_EQ(s.coupling.scheme, CouplingScheme::implicit_iterated);
+  EXPECT_EQ(s.coupling.tolerance, 1e-8);
+  EXPECT_EQ(s.coupling.max_iterations, 12);
+  const auto again = parse_scenario(s.resolved_yaml, "test.yaml");
+  EXPECT_EQ(again.coupling, s.coupling);
+}
+
+TEST(CouplingKeys, BadValuesNameFileLineColumnAndKey) {
+  EXPECT_EQ(error_of("coupling: {scheme: iterative}\n"),
+            "test.yaml:7:20: coupling.scheme: expected one of 'explicit', 'implicit', got 'iterative'");
+  EXPECT_EQ(error_of("coupling: {tolerance: 0}\n"), "test.yaml:7:23: coupling.tolerance: must be in (0, 1), got 0");
+  EXPECT_EQ(error_of("coupling: {tolerance: 1.5}\n"),
+            "test.yaml:7:23: coupling.tolerance: must be in (0, 1), got 1.5");
+  EXPECT_EQ(error_of("coupling: {max_iterations: 0}\n"),
+            "test.yaml:7:28: coupling.max_iterations: must be an integer >= 1, got 0");
+}
+
+}  // namespace
+}  // namespace cosim::scenario
