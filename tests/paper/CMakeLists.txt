@@ -8,3 +8,10 @@ if(DEBIAN_PYTHON3)
   set_tests_properties(paper.friction_ordering PROPERTIES LABELS system TIMEOUT 240
     ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch")
 endif()
+if(DEBIAN_PYTHON3)
+  add_test(NAME paper.narrow_wall_friction
+           COMMAND ${DEBIAN_PYTHON3} -m unittest -v test_narrow_wall_friction
+           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+  set_tests_properties(paper.narrow_wall_friction PROPERTIES LABELS system TIMEOUT 240
+    ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch")
+endif()

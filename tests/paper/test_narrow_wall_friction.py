@@ -1,0 +1,92 @@
+"""Paper Sec. 7.3, Fig. 11, shortened to one tap: the dry narrow packing (190 polygons, 0.03 m wide) rises under
+whole-boundary tapping, and it does so through the side walls' friction.
+
+What must hold, and why:
+
+* **Identity (exact).** The walls do not move; during a pulse their surface velocity is +y (docs/dem.md). For the
+  side walls that is tangential, so it enters only the wall friction of eq. (3) (the normal rate dA/dt of eq. (2)
+  sees only the normal component, zero there). With `material.wall_friction = 0` tapping all walls is therefore
+  the same run as tapping the floor only (no lid): the centre of mass must agree to round-off at every output
+  row. A leak of the side walls' tangential velocity into their normal force would break it.
+* **Ordering.** With the paper's wall friction μ = 0.3 every side-wall contact slides during the pulse (the wall
+  surface moves at up to 0.8 m/s, the particles at a fraction of that) and is pulled up with μ·F_n: the side walls
+  shear the packing, and a dense packing dilates when sheared (Reynolds dilatancy), so its centre of mass ends
+  higher than after the same tap without that shear (the frictionless-wall run of the identity), and here higher
+  than where it started (the paper's "the centre of mass rises"). The one other motion in these runs is the creep
+  of the reloaded packing; the test asks for the rise to exceed ten times the creep's drift over the same time,
+  measured on the same run in the 50 ms before the pulse (the creep decays, so this over-estimates it).
+
+One tap, pulse at 0.1 s (the reloaded packing re-settles first, docs/reproduction.md), end 0.35 s: the narrow
+packing's post-tap oscillation is damped within ~0.1 s (the hand runs). Scaled to 1 at the pulse.
+"""
+import os
+import subprocess
+import tempfile
+import unittest
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENARIO = ROOT / "scenarios" / "paper" / "narrow-all-dry.yaml"
+PULSE, END = 0.1, 0.35   # s
+
+
+def run(exe, out: Path, *overrides) -> dict:
+    args = [exe, "run", str(SCENARIO), "--out", str(out), "--force", "--log-level", "warn",
+            "--set", f"time.end={END}", "--set", f"tapping.start={PULSE}",
+            "--set", "output.window=[0.099,0.1005]", "--set", "output.interval=5e-3"]
+    for o in overrides:
+        args += ["--set", o]
+    return {"out": out, "proc": subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)}
+
+
+def scaled_com(path: Path):
+    with h5py.File(path, "r") as f:
+        n = int(f["/series"].attrs["rows"])
+        t, y = f["/series/time"][:n], f["/series/com"][:n, 1]
+    i = max(int(np.searchsorted(t, PULSE, side="right")) - 1, 0)
+    return t, y / y[i]
+
+
+class NarrowWallFriction(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        exe = os.environ.get("COSIM_DEM")
+        if not exe or not Path(exe).exists():
+            raise unittest.SkipTest("COSIM_DEM (the dem executable) not set; run through ctest")
+        scratch = Path(os.environ.get("COSIM_SCRATCH", tempfile.gettempdir()))
+        scratch.mkdir(parents=True, exist_ok=True)
+        d = Path(tempfile.mkdtemp(prefix="narrow-", dir=scratch))
+        jobs = {
+            "walls": run(exe, d / "walls.h5"),
+            "smooth_all": run(exe, d / "smooth_all.h5", "material.wall_friction=0"),
+            "smooth_bottom": run(exe, d / "smooth_bottom.h5", "material.wall_friction=0", "tapping.walls=bottom"),
+        }
+        cls.com = {}
+        for name, job in jobs.items():
+            _, err = job["proc"].communicate(timeout=200)
+            if job["proc"].returncode != 0:
+                raise RuntimeError(f"dem run ({name}) failed ({job['proc'].returncode}): {err.decode()}")
+            cls.com[name] = scaled_com(job["out"])
+
+    def test_frictionless_side_walls_feel_no_tap(self):
+        t_all, y_all = self.com["smooth_all"]
+        t_bot, y_bot = self.com["smooth_bottom"]
+        np.testing.assert_array_equal(t_all, t_bot)
+        np.testing.assert_allclose(y_all, y_bot, rtol=0, atol=1e-12)
+
+    def test_wall_friction_lifts_the_packing(self):
+        t, y = self.com["walls"]
+        walls, smooth = y[-1], self.com["smooth_all"][1][-1]
+        i0, i1 = np.searchsorted(t, PULSE - 0.05), np.searchsorted(t, PULSE)
+        creep = abs(y[i1] - y[i0]) / (t[i1] - t[i0]) * (END - PULSE)
+        print(f"\ncentre of mass after one tap: walls with friction {walls:.6f}, frictionless {smooth:.6f}; "
+              f"creep over the same time < {creep:.2e}")
+        self.assertGreater(walls, smooth)
+        self.assertGreater(walls - 1.0, 10.0 * creep)
+
+
+if __name__ == "__main__":
+    unittest.main()
