@@ -11,3 +11,8 @@ cosim_add_test(NAME test_security_system
   LIBS cosim::coupler cosim::output cosim::scenario cppzmq LABELS system TIMEOUT 180)
 target_include_directories(test_security_system PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupler)
 add_dependencies(test_security_system coupler dem bad_dem)
+# The test plays the coupler against the real solvers.
+cosim_add_test(NAME test_security_solvers SOURCES test_solver_rejection.cpp raw_coupler.cpp
+  LIBS cosim::coupler cosim::wire_proto cppzmq LABELS system TIMEOUT 180)
+add_dependencies(test_security_solvers dem fluid)
+
