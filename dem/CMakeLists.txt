@@ -8,6 +8,7 @@ add_library(cosim_dem
   src/simulation.cpp
   src/simulation_state.cpp
   src/checkpoint.cpp
+  src/checkpoint_prepared.cpp
   src/generation.cpp
   src/from_scenario.cpp
   src/recording.cpp

@@ -80,7 +80,16 @@ int execute(const CommandOptions& options, bool prepare) {
         spdlog::warn("{}: the scenario differs from the one the checkpoint was written with", options.restart->string());
       spdlog::info("restarting from {} at step {} (t = {:.6g} s)", options.restart->string(), sim->step_count(), sim->time());
     } else {
+      // A packing from `dem prepare` continues with its tangential springs, overlap areas and (same shapes,
+      // masses and dt) its predictor-corrector history.
+      const std::optional<SimulationState> prepared = prepared_state(input.scenario);
+      if (prepared) adopt_prepared_particles(input.particles, *prepared);
       sim.emplace(std::move(input.particles), input.parameters);
+      if (prepared) {
+        continue_prepared(*sim, *prepared);
+        spdlog::info("prepared packing: the contact memory of {} contacts (step {} of the settling run) continues",
+                     prepared->contact_history.size(), prepared->step_count);
+      }
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
@@ -166,7 +175,14 @@ int execute(const CommandOptions& options, bool prepare) {
   if (prepare && sim->kinetic_energy() >= settle_threshold(s))
     spdlog::warn("not settled at t = {:.3g} s: kinetic energy {:.3g} J/m (threshold {:.3g}); the last frame is used anyway",
                  sim->time(), sim->kinetic_energy(), settle_threshold(s));
-  file->close();
+  try {
+    // The settled packing's full state (springs, overlap areas, Nordsieck history), for particles: {from: ...}.
+    if (prepare) write_state(file->hdf5(), kPreparedStateGroup, sim->state());
+    file->close();
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kOutputError;
+  }
   if (stopped_by != 0) {
     spdlog::warn("stopped at step {} (t = {:.6g} s); continue with: dem run {} --restart {} --out NEW.h5", sim->step_count(),
                  sim->time(), options.scenario.string(), options.checkpoint->string());

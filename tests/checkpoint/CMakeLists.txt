@@ -13,3 +13,8 @@ cosim_add_test(NAME test_checkpoint_dem_restart
   LIBS cosim::output
   LABELS system TIMEOUT 300)
 add_dependencies(test_checkpoint_dem_restart dem)
+cosim_add_test(NAME test_checkpoint_prepared_springs
+  SOURCES test_prepared_springs.cpp
+  LIBS cosim::output
+  LABELS system TIMEOUT 120)
+add_dependencies(test_checkpoint_prepared_springs dem)

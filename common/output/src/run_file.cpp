@@ -201,6 +201,7 @@ const std::filesystem::path& RunFile::path() const { return state_->file.path();
 std::filesystem::path RunFile::xdmf_path() const { return xdmf_path_for(state_->file.path()); }
 std::size_t RunFile::series_rows() const { return state_->series_rows; }
 std::size_t RunFile::frame_count() const { return state_->frames; }
+H5File& RunFile::hdf5() { return state_->file; }
 
 void RunFile::write_particles(const ParticleShapes& shapes) {
   State& s = *state_;

@@ -5,8 +5,10 @@
 #include "cosim/dem/recording.hpp"
 #include "cosim/dem/simulation_state.hpp"
 #include "cosim/output/h5_file.hpp"
+#include "cosim/scenario/scenario.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -29,5 +31,25 @@ struct DemCheckpoint {
 void write_dem_checkpoint(const std::filesystem::path& path, const DemCheckpoint& checkpoint);
 /// OutputError for a file that is missing, truncated, foreign, of another version or program, or incomplete.
 DemCheckpoint read_dem_checkpoint(const std::filesystem::path& path);
+
+/// The group of a `dem prepare` run file that holds the settled packing's full state (write_state layout): the
+/// contact memory (tangential springs, overlap areas) and predictor–corrector history of its last frame.
+inline constexpr std::string_view kPreparedStateGroup = "/dem/final_state";
+
+/// For particles.from a `dem prepare` file whose chosen frame is its last one and which holds a final state:
+/// that state. Empty for any other scenario or frame (a run from it starts with all springs at zero).
+/// OutputError naming the file for a final state that is unreadable or does not belong to the last frame.
+std::optional<SimulationState> prepared_state(const scenario::Scenario& scenario);
+
+/// Replaces `particles` (read from the prepared file's last frame by particles_from, outlines re-centred and
+/// masses recomputed: equal up to round-off) by the final state's own, to the bit, when they agree to 1e-12
+/// relative (same shapes, same density); returns whether it did. Another density keeps `particles`.
+bool adopt_prepared_particles(std::vector<Particle>& particles, const SimulationState& prepared);
+
+/// Continues a prepared packing in `simulation` (built from the same file's particles): the packing's contact
+/// memory, and — when its dt, outlines, masses and inertias are this simulation's to the bit — its
+/// predictor–corrector history, so the run continues the settling run to the bit. The clock, step and contact
+/// counters stay at zero: the run's own time starts at t = 0.
+void continue_prepared(Simulation& simulation, const SimulationState& prepared);
 
 }  // namespace cosim::dem

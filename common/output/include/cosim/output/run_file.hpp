@@ -162,6 +162,8 @@ class RunFile {
 
   std::size_t series_rows() const;
   std::size_t frame_count() const;
+  // The underlying file, for groups outside the contract (the DEM's /dem/final_state of a prepared packing).
+  H5File& hdf5();
 
   // Flushes, writes the final XDMF sidecar and closes. Idempotent.
   void close();
