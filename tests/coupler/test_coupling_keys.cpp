@@ -1,5 +1,6 @@
 // The implicit-coupling keys of the scenario (coupling.scheme, tolerance, max_iterations): defaults, values, and
-// the file:line:col errors of bad values (scenarios/README.md documents them).
+// the file:line:col errors of bad values (scenarios/README.md documents them). The position reported is
+// that of the key, as for every other key (tests/scenario/test_errors.cpp).
 #include "cosim/scenario/error.hpp"
 #include "cosim/scenario/loader.hpp"
 
@@ -46,12 +47,12 @@ TEST(CouplingKeys, ImplicitSchemeWithItsSettingsSurvivesTheResolvedYaml) {
 
 TEST(CouplingKeys, BadValuesNameFileLineColumnAndKey) {
   EXPECT_EQ(error_of("coupling: {scheme: iterative}\n"),
-            "test.yaml:7:20: coupling.scheme: expected one of 'explicit', 'implicit', got 'iterative'");
-  EXPECT_EQ(error_of("coupling: {tolerance: 0}\n"), "test.yaml:7:23: coupling.tolerance: must be in (0, 1), got 0");
+            "test.yaml:7:12: coupling.scheme: expected one of 'explicit', 'implicit', got 'iterative'");
+  EXPECT_EQ(error_of("coupling: {tolerance: 0}\n"), "test.yaml:7:12: coupling.tolerance: must be in (0, 1), got 0");
   EXPECT_EQ(error_of("coupling: {tolerance: 1.5}\n"),
-            "test.yaml:7:23: coupling.tolerance: must be in (0, 1), got 1.5");
+            "test.yaml:7:12: coupling.tolerance: must be in (0, 1), got 1.5");
   EXPECT_EQ(error_of("coupling: {max_iterations: 0}\n"),
-            "test.yaml:7:28: coupling.max_iterations: must be an integer >= 1, got 0");
+            "test.yaml:7:12: coupling.max_iterations: must be an integer >= 1, got 0");
 }
 
 }  // namespace
