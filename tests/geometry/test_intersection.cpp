@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace cosim::geometry {
@@ -191,6 +192,57 @@ TEST(OverlapAreaRate, MatchesFiniteDifferenceForTranslationAndRotation) {
   const double fd = (overlap_of(moved(a, first, h), moved(b, second, h)).area -
                      overlap_of(moved(a, first, -h), moved(b, second, -h)).area) / (2 * h);
   EXPECT_NEAR(overlap_area_rate(overlap_of(a, b), first, second), fd, 1e-8);
+}
+
+}  // namespace
+}  // namespace cosim::geometry
+
+namespace cosim::geometry {
+namespace {
+
+// The clipper skips the passes whose line leaves the working polygon's bounding box inside. Against a reference
+// that clips by every edge of b (clip_half_plane, one pass each, no skipping), the overlap must be the same polygon
+// up to round-off: a skipped pass that should have cut would leave a larger area.
+TEST(ConvexIntersection, SkippedPassesMatchClippingByEveryEdge) {
+  std::uint64_t seed = 12345;
+  const auto uniform = [&seed] {  // 64-bit LCG (Knuth's MMIX constants), value in [0, 1)
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) * 0x1.0p-53;
+  };
+  const auto ellipse_polygon = [&](const Vec2& centre) {  // Sec. 5.1 shapes without the radius jitter: convex
+    const int corners = 5 + static_cast<int>(uniform() * 5);
+    const double phase = 2 * std::numbers::pi * uniform(), turn = 2 * std::numbers::pi * uniform();
+    const double c = std::cos(turn), s = std::sin(turn);
+    Polygon p;
+    for (int k = 0; k < corners; ++k) {
+      const double phi = phase + 2 * std::numbers::pi * k / corners;
+      const Vec2 e(1.2 * std::cos(phi), std::sin(phi));
+      p.push_back(centre + Vec2(c * e.x() - s * e.y(), s * e.x() + c * e.y()));
+    }
+    return p;
+  };
+  int overlapping = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Polygon a = ellipse_polygon({0, 0});
+    const double direction = 2 * std::numbers::pi * uniform(), distance = 1.5 + 0.9 * uniform();
+    const Polygon b = ellipse_polygon(distance * Vec2(std::cos(direction), std::sin(direction)));
+    Polygon reference = a;
+    for (std::size_t j = 0; j < b.size() && !reference.empty(); ++j) {
+      const Vec2 d = b[(j + 1) % b.size()] - b[j];
+      reference = clip_half_plane(reference, b[j], Vec2(d.y(), -d.x()));
+    }
+    const Overlap o = overlap_of(a, b);
+    if (reference.empty()) {
+      EXPECT_TRUE(o.empty() || o.area < 1e-14) << "trial " << trial;
+      continue;
+    }
+    ++overlapping;
+    ASSERT_FALSE(o.empty()) << "trial " << trial;
+    EXPECT_NEAR(o.area, area(reference), 1e-13) << "trial " << trial;
+    // The centroid of a sliver is ill-conditioned (round-off / area); compare it where the area is not tiny.
+    if (o.area > 1e-6) EXPECT_NEAR((o.centroid - centroid(reference)).norm(), 0.0, 1e-12) << "trial " << trial;
+  }
+  EXPECT_GT(overlapping, 500);  // the placement makes most pairs overlap, shallow to deep
 }
 
 }  // namespace
