@@ -80,7 +80,7 @@ def shock_front(frame_time, position, t0: float, t1: float, floor_y: float = 0.0
     """Fig. 8: in every step of [t0, t1] the particle with the largest displacement since the previous step, and
     its height. The front is the running maximum of that height (the furthest the disturbance has reached); its
     speed is the least-squares slope of the front over the points where it advances, up to 0.9 of the top of the
-    packing. Needs every step written in [t0 - pre_window, t1] (the output window).
+    packing; NaN when those points span less than half the packing's height (no front to follow). Needs every step written in [t0 - pre_window, t1] (the output window).
 
     Creep: a packing that is still moving when the pulse starts (a reloaded packing re-settles) has particles
     whose step-to-step displacement beats the pulse's far from the floor. With `pre_window` (s), a particle's
@@ -111,7 +111,9 @@ def shock_front(frame_time, position, t0: float, t1: float, floor_y: float = 0.0
     mask = advancing & (front < 0.9 * top)
     if mask.sum() < 2:
         mask = advancing
-    if mask.sum() < 2:
+    if mask.sum() < 2 or np.ptp(front[mask]) < 0.5 * top:
+        # No front resolved: fewer than two points, or the front jumps past half the packing in one step (every
+        # height disturbed at once, e.g. by a piston flow or by tapped side walls).
         return ShockFront(times, heights, float("nan"), float("nan"), int(mask.sum()))
     slope, intercept = np.polyfit(times[mask], front[mask], 1)
     return ShockFront(times, heights, float(slope), float(intercept), int(mask.sum()))
