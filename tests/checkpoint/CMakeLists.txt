@@ -6,7 +6,7 @@ cosim_add_test(NAME test_checkpoint_state
   LABELS unit TIMEOUT 120)
 cosim_add_test(NAME test_checkpoint_fluid_state
   SOURCES test_pore_flow_state.cpp
-  LIBS cosim::fluid
+  LIBS cosim::fluid cosim::output
   LABELS unit TIMEOUT 120)
 cosim_add_test(NAME test_checkpoint_dem_restart
   SOURCES test_dem_restart.cpp

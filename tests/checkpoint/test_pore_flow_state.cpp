@@ -3,12 +3,15 @@
 // among the repeated steps (the state before it lives on a mesh the PoreFlow has since replaced).
 #include "cosim/fluid/pore_flow.hpp"
 #include "cosim/fluid/pore_flow_state.hpp"
+#include "cosim/output/checkpoint_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numbers>
+#include <unistd.h>
 
 namespace cosim::fluid {
 namespace {
@@ -171,6 +174,37 @@ TEST(PoreFlowState, RestoreRejectsAStateOfAnotherPoreFlowAndChangesNothing) {
   for (BoundaryEdge& e : s.generated_mesh.boundary)  // core 1's boundary renamed: not a mesh of this pore space
     if (e.marker == PoreFlowMarkers::core(1)) e.marker = 7;
   rejects(s, "mesh");
+}
+
+TEST(PoreFlowState, ThroughAnHdf5CheckpointTheRestoredStepsAreBitForBitTheSame) {
+  const PoreFlowConfig config = two_cores();
+  Motion motion;
+  PoreFlow flow(config, motion.poses);
+  run(flow, motion, kBefore);
+  const PoreFlowState start = flow.snapshot();
+  const Motion motion_at_start = motion;
+  const Record original = run(flow, motion, kAfter);
+
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("cosim_fluid_state_" + std::to_string(::getpid()) + ".h5");
+  output::write_checkpoint(path, "test", [&](output::H5File& file) { write_state(file, "/fluid", start); });
+  const PoreFlowState read = read_state(output::open_checkpoint(path), "/fluid");
+  EXPECT_TRUE(bitwise_equal(read, start));
+  PoreFlow fresh(config, Motion{}.poses);
+  fresh.restore(read);
+  motion = motion_at_start;
+  expect_identical(original, run(fresh, motion, kAfter));
+
+  // A checkpoint without the fluid group names the file and the missing item.
+  output::write_checkpoint(path, "test", [](output::H5File&) {});
+  try {
+    read_state(output::open_checkpoint(path), "/fluid");
+    ADD_FAILURE() << "read a checkpoint without /fluid";
+  } catch (const output::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lacks attribute steps of /fluid"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace

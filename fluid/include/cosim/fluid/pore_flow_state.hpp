@@ -14,6 +14,7 @@
 // wall-clock timings, and MeshMotion's factorization counter (diagnostics).
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,5 +53,18 @@ struct PoreFlowState {
 bool bitwise_equal(const PoreFlowState& a, const PoreFlowState& b);
 /// The same connectivity, boundary edges and markers, and node positions to the bit.
 bool bitwise_equal(const Mesh& a, const Mesh& b);
+
+}  // namespace cosim::fluid
+
+namespace cosim::output {
+class H5File;
+}
+
+namespace cosim::fluid {
+
+/// Writes `state` under `group` (e.g. "/fluid") of a checkpoint file (layout: docs/reliability.md).
+void write_state(output::H5File& file, std::string_view group, const PoreFlowState& state);
+/// Reads what write_state wrote; output::OutputError naming the file and the missing or mis-shaped item.
+PoreFlowState read_state(const output::H5File& file, std::string_view group);
 
 }  // namespace cosim::fluid
