@@ -4,8 +4,9 @@ cosim_add_test(NAME test_fluid_point_locator SOURCES test_point_locator.cpp LIBS
 cosim_add_test(NAME test_fluid_mesh_motion SOURCES test_mesh_motion.cpp LIBS cosim::fluid_mesh LABELS verification TIMEOUT 60)
 # The geometric conservation law of the BDF2 ALE scheme: closed-form defect of a rotating core, third order locally.
 cosim_add_test(NAME test_fluid_gcl SOURCES test_gcl.cpp LIBS cosim::fluid_mesh LABELS verification TIMEOUT 60)
-# The moving-domain fluid (PoreFlow on the FEM solver): hydrostatic buoyancy, a rotating core through re-meshing.
-cosim_add_test(NAME test_pore_flow SOURCES test_pore_flow.cpp LIBS cosim::fluid LABELS verification TIMEOUT 90)
+# The moving-domain fluid (PoreFlow on the FEM solver): hydrostatic buoyancy, a rotating core through re-meshing,
+# reuse of the factorization (44 s at load average 16, 85 s at 20).
+cosim_add_test(NAME test_pore_flow SOURCES test_pore_flow.cpp LIBS cosim::fluid LABELS verification TIMEOUT 180)
 # `fluid run` end to end (system): runs the executable and reads its run file.
 cosim_add_test(NAME test_fluid_run SOURCES test_fluid_run.cpp LIBS cosim::scenario cosim::output cosim::geometry
                LABELS system TIMEOUT 90)

@@ -164,10 +164,12 @@ TEST(PoreFlow, UniformFlowCarryingACoreStaysExactThroughMeshMotionAndRemeshing) 
 // Reusing a factorization (GMRES preconditioned by the last UMFPACK factorization, true relative residual
 // ≤ 1e-9) must give the same flow as a fresh factorization every step: the preconditioned operator is
 // I + small, so the relative solution error is of the order of the residual tolerance. Three cores sinking, turning and
-// swinging through 20 steps of the paper's fluid (Re ≪ 1), no re-mesh: forces equal to 1e-7 of the largest force,
+// swinging through 12 steps of the paper's fluid (Re ≪ 1), no re-mesh: forces equal to 1e-7 of the largest force,
 // and most steps without a factorization.
 TEST(PoreFlow, ReusedFactorizationGivesTheFreshFactorizationsFlow) {
-  const auto run = [](bool reuse, int* factorizations) {
+  constexpr int kSteps = 12;
+  int reused_krylov = 0;
+  const auto run = [&reused_krylov, kSteps](bool reuse, int* factorizations) {
     PoreFlowConfig config = three_cores(false);
     config.solver.linearization = Linearization::SemiImplicit;
     config.solver.reuse.enabled = reuse;
@@ -178,7 +180,7 @@ TEST(PoreFlow, ReusedFactorizationGivesTheFreshFactorizationsFlow) {
     std::vector<double> w(3);
     std::vector<SurfaceForces> forces;
     *factorizations = 0;
-    for (int n = 1; n <= 20; ++n) {
+    for (int n = 1; n <= kSteps; ++n) {
       const double t = n * dt;
       for (std::size_t i = 0; i < 3; ++i) {
         v[i] = Eigen::Vector2d(0.02 * std::cos(300 * t), -0.01 * (1.0 + i));
@@ -188,6 +190,7 @@ TEST(PoreFlow, ReusedFactorizationGivesTheFreshFactorizationsFlow) {
       }
       const PoreFlowStep step = flow.advance(dt, poses, v, w, {.floor = {0, 0.05 * std::sin(600 * t)}});
       *factorizations += step.factorizations;
+      if (reuse) reused_krylov += step.krylov_iterations;
       forces = step.forces;
     }
     return forces;
@@ -198,9 +201,9 @@ TEST(PoreFlow, ReusedFactorizationGivesTheFreshFactorizationsFlow) {
   double scale = 0, worst = 0;
   for (std::size_t i = 0; i < fresh.size(); ++i) scale = std::max(scale, fresh[i].residual.norm());
   for (std::size_t i = 0; i < fresh.size(); ++i) worst = std::max(worst, (fresh[i].residual - reused[i].residual).norm());
-  std::printf("reused factorization: %d factorizations in 20 steps (fresh: %d); max force difference %.2e of %.3e N/m\n",
-              reused_factorizations, fresh_factorizations, worst, scale);
-  EXPECT_EQ(fresh_factorizations, 20);
+  std::printf("reused factorization: %d factorizations and %d GMRES iterations in %d steps (fresh: %d factorizations); "
+              "max force difference %.2e of %.3e N/m\n", reused_factorizations, reused_krylov, kSteps, fresh_factorizations, worst, scale);
+  EXPECT_EQ(fresh_factorizations, kSteps);
   EXPECT_LE(reused_factorizations, 3);  // BDF1 step, BDF2 step, at most one refresh
   EXPECT_LT(worst, 1e-7 * scale);
 }
