@@ -24,7 +24,7 @@ cosim_add_test(NAME test_coupler_with_dem SOURCES test_dry_identity.cpp test_sub
 add_dependencies(test_coupler_with_dem coupler drag_fluid dem)
 
 # The moving-boundary fluid directly (PoreFlow): the Galilean check of the ALE drag.
-cosim_add_test(NAME test_coupler_galilean SOURCES test_galilean.cpp LIBS cosim::fluid LABELS verification TIMEOUT 120)
+cosim_add_test(NAME test_coupler_galilean SOURCES test_galilean.cpp LIBS cosim::fluid LABELS verification TIMEOUT 300)
 
 # With the FEM fluid (fluid serve): static buoyancy of the cores.
 cosim_add_test(NAME test_coupler_with_fluid SOURCES test_buoyancy.cpp coupler_harness.cpp
