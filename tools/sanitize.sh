@@ -70,7 +70,7 @@ if [ "$fuzz" -eq 1 ]; then
       echo "sanitize: $name found a problem: reproducer in $findings, log $log" >&2
       exit 1
     fi
-    grep -E '^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss_mb)' "$log" || true
+    grep -E '^(#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::peak_rss_mb)' "$log" || true
   done
 fi
 done_at=$(date +%s)
