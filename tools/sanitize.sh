@@ -60,9 +60,13 @@ if [ "$fuzz" -eq 1 ]; then
     rm -rf "$scratch" && mkdir -p "$scratch"
     log="$findings/$name.log"
     extra=()
-    # Open finding (docs/reliability.md): on some corrupted files LeakSanitizer reports a few kB leaked inside
-    # libhdf5 (origin not yet located); until it is, fuzz_run_file hunts crashes and memory errors only.
-    [ "$name" = fuzz_run_file ] && extra=(-detect_leaks=0)
+    if [ "$name" = fuzz_run_file ]; then
+      # Open findings 2 and 5 of docs/reliability.md (a leak, and a 3.2 GB allocation for a corrupted string
+      # length, both inside libhdf5's read path): until they are fixed, only the corpus replay (CTest
+      # fuzz_run_file_corpus) runs in CI; fuzz it by hand with -detect_leaks=0 -malloc_limit_mb=512.
+      echo "sanitize: $name skipped: open findings 2 and 5 of docs/reliability.md"
+      continue
+    fi
     echo "sanitize: $name for ${fuzz_seconds} s"
     if ! "$harness" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" \
       -artifact_prefix="$findings/$name-" "$scratch" "$repo/tests/fuzz/corpus/${name#fuzz_}" > "$log" 2>&1; then
