@@ -7,8 +7,7 @@ add_library(cosim_coupler
   src/run_command.cpp
   src/run_recorder.cpp
   src/solver_link.cpp
-  src/solver_process.cpp
-  src/stop_signals.cpp)
+  src/solver_process.cpp)
 add_library(cosim::coupler ALIAS cosim_coupler)
 target_include_directories(cosim_coupler PUBLIC include)
 target_link_libraries(cosim_coupler

@@ -9,7 +9,7 @@ add_library(cosim_output
   src/progress.cpp
   src/summary.cpp
   src/checkpoint_file.cpp
-  src/checkpoint_signals.cpp
+  src/stop_signals.cpp
 )
 add_library(cosim::output ALIAS cosim_output)
 target_include_directories(cosim_output PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

@@ -3,7 +3,7 @@
 #include "cosim/coupler/coupled_run.hpp"
 #include "cosim/coupler/run_recorder.hpp"
 #include "cosim/coupler/solver_link.hpp"
-#include "cosim/coupler/stop_signals.hpp"
+#include "cosim/output/stop_signals.hpp"
 #include "cosim/output/progress.hpp"
 #include "cosim/output/run_file.hpp"
 #include "cosim/output/summary.hpp"

@@ -3,7 +3,7 @@
 #include "cosim/dem/checkpoint.hpp"
 #include "cosim/dem/from_scenario.hpp"
 #include "cosim/dem/recording.hpp"
-#include "cosim/output/checkpoint_signals.hpp"
+#include "cosim/output/stop_signals.hpp"
 #include "cosim/output/logging.hpp"
 #include "cosim/output/summary.hpp"
 #include "cosim/scenario/loader.hpp"

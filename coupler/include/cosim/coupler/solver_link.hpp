@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cosim/coupler/solver_process.hpp"
-#include "cosim/coupler/stop_signals.hpp"
+#include "cosim/output/stop_signals.hpp"
 #include "cosim/wire/channel.hpp"
 
 #include <optional>
@@ -12,6 +12,8 @@
 #include <string>
 
 namespace cosim::coupler {
+
+using output::StopSignals;  // SIGINT/SIGTERM as a question the time loop asks (common/output)
 
 /// A solver failed: died, hung, reported an error or sent something invalid. what() names the solver, and
 /// where known its exit status.

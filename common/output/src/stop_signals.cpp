@@ -1,8 +1,8 @@
-#include "cosim/coupler/stop_signals.hpp"
+#include "cosim/output/stop_signals.hpp"
 
 #include <ctime>
 
-namespace cosim::coupler {
+namespace cosim::output {
 
 StopSignals::StopSignals() {
   sigemptyset(&stop_set_);
@@ -20,4 +20,4 @@ std::optional<int> StopSignals::pending() {
   return std::nullopt;
 }
 
-}  // namespace cosim::coupler
+}  // namespace cosim::output

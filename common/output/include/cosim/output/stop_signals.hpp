@@ -1,7 +1,7 @@
-// SIGINT and SIGTERM as a question a time loop asks before writing a checkpoint and stopping: while a
-// StopSignals lives, both are blocked in the calling thread (and in threads it starts afterwards: create it
-// first), and pending() takes a pending one. No handler, no global state. The same mechanism as the coupler's
-// cosim::coupler::StopSignals, for the solvers' own time loops (`dem run`).
+// SIGINT and SIGTERM as a question a time loop asks (to write a checkpoint, flush and stop), not a handler:
+// while a StopSignals lives, both are blocked in the calling thread (and in every thread it starts afterwards,
+// e.g. ZeroMQ's I/O threads: create it first), and pending() takes a pending one. No handler, no global state.
+// Used by `dem run` and `coupler run`.
 #pragma once
 
 #include <signal.h>
