@@ -17,6 +17,8 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -47,6 +49,7 @@ class DemServer final : public wire::SolverBackend {
     setup.dt = sim_->dt();
     setup.start_time = sim_->time();
     setup.end_time = s.time.end;
+    end_time_ = s.time.end;
     std::uint32_t id = 0;
     for (const auto& p : sim_->particles()) setup.particles.push_back({id++, p.body, p.mass, p.inertia});
     setup.initial = states_of(*sim_);
@@ -71,6 +74,14 @@ class DemServer final : public wire::SolverBackend {
     if (!request.loads.empty() && request.loads.size() != forces_.size())
       throw wire::InvalidRequest("StepRequest has loads for " + std::to_string(request.loads.size()) + " of " +
                                  std::to_string(forces_.size()) + " particles");
+    // A request takes at most the steps left to the end time (the last within half a step of it), as the
+    // coupler counts them: a bad or hostile substeps (up to 2^32 − 1) must not keep the DEM busy for hours.
+    const double steps_left = std::floor((end_time_ - request.time) / sim_->dt() + 0.5);
+    if (request.substeps > std::max(1.0, steps_left))
+      throw wire::InvalidRequest("StepRequest of " + std::to_string(request.substeps) + " steps from t = " +
+                                 std::to_string(request.time) + " s passes the run's end time " +
+                                 std::to_string(end_time_) + " s (at most " +
+                                 std::to_string(static_cast<long long>(std::max(1.0, steps_left))) + " steps)");
     if (request.repeat) {
       if (!start_state_ || request.step != last_step_)
         throw wire::InvalidRequest("StepRequest repeats step " + std::to_string(request.step) +
@@ -107,6 +118,7 @@ class DemServer final : public wire::SolverBackend {
 
  private:
   std::optional<Simulation> sim_;
+  double end_time_ = 0.0;                     ///< s, the scenario's time.end
   bool keep_start_state_ = false;             ///< implicit coupling: steps may be repeated
   std::optional<SimulationState> start_state_;  ///< before the last request's steps
   std::uint64_t last_step_ = 0;

@@ -128,6 +128,9 @@ TEST(SolverRejection, DemServeRejectsEveryBadMessageUnappliedAndGivesTheSameNext
     auto wrong_dt = dem_step(1);
     wrong_dt.dt = 2e-4;
     expect_rejected(dem, wire::encode(wrong_dt), {"StepRequest", "dt"}, "wrong dt");
+    auto endless = dem_step(1);
+    endless.substeps = 4000000000u;  // billions of steps: far past the scenario's end time
+    expect_rejected(dem, wire::encode(endless), {"StepRequest of 4000000000 steps", "end time"}, "substeps");
     expect_rejected(dem, wire::encode(wire::Handshake{"x", "y", wire::SolverKind::fluid, {}}),
                     {"unexpected Handshake"}, "wrong type");
     expect_rejected(dem, wire::encode(wire::Hello{"dem", kDemScenario, "again.yaml"}), {"unexpected Hello"},
