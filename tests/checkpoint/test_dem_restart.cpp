@@ -121,17 +121,17 @@ TEST(DemRestart, RunStoppedInAPulseAndRestartedWritesTheUninterruptedRowsBitForB
 
 TEST(DemRestart, SigintWritesACheckpointExits130AndTheRestartMatchesTheUninterruptedRun) {
   const fs::path dir = fresh_dir("sigint");
-  const std::string end = "--set time.end=0.4";  // ≈ 5500 steps: seconds of wall time
-  ASSERT_EQ(dem("run '" + kScenario + "' " + end + " --out whole.h5 --log-level warn", dir), 0);
-
-  // Started directly (no shell in between), so the signal goes to dem itself.
+  // The interrupted run is far longer than the wait before the signal (60 s simulated ≈ 820,000 steps: tens of
+  // seconds even on a fast idle machine), so the signal always arrives inside the time loop. The uninterrupted
+  // reference and the restart then end shortly after the stop (the output schedule does not depend on time.end).
   const std::string out = (dir / "first.h5").string(), checkpoint = (dir / "stop.h5").string();
-  std::vector<std::string> args{kDem, "run", kScenario, "--set", "time.end=0.4", "--out", out, "--checkpoint", checkpoint,
+  std::vector<std::string> args{kDem, "run", kScenario, "--set", "time.end=60", "--out", out, "--checkpoint", checkpoint,
                                 "--log-level", "warn"};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
+  // Started directly (no shell in between), so the signal goes to dem itself.
   ASSERT_EQ(posix_spawn(&pid, kDem.c_str(), nullptr, nullptr, argv.data(), environ), 0);
   // Once the run file has frames the time loop runs; then interrupt it.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -144,12 +144,20 @@ TEST(DemRestart, SigintWritesACheckpointExits130AndTheRestartMatchesTheUninterru
   ASSERT_TRUE(WIFEXITED(status)) << "dem died by a signal instead of stopping";
   EXPECT_EQ(WEXITSTATUS(status), 130);
   const std::int64_t stop = checkpoint_step(checkpoint);
-  const std::int64_t last = last_step(dir / "whole.h5");
-  ASSERT_LT(stop, last) << "the run finished before the signal: nothing to restart";
   EXPECT_EQ(last_step(out), stop);  // the stopped run's file ends with the checkpoint's step, and is readable
+  const double stop_time = H5File::open_read(out).read_doubles("/series/time").back();
+  ASSERT_LT(stop_time, 59.0) << "the run finished before the signal: nothing to restart";
 
+  std::ostringstream end_option;
+  end_option.precision(17);
+  end_option << "--set time.end=" << stop_time + 0.05;  // ≈ 700 steps after the stop
+  const std::string end = end_option.str();
+  ASSERT_EQ(dem("run '" + kScenario + "' " + end + " --out whole.h5 --log-level warn", dir), 0);
+  const std::int64_t last = last_step(dir / "whole.h5");
+  ASSERT_LT(stop, last);
   ASSERT_EQ(dem("run '" + kScenario + "' " + end + " --restart stop.h5 --out second.h5 --log-level warn", dir), 0)
       << read_text(dir / "stderr.txt");
+  EXPECT_EQ(last_step(dir / "second.h5"), last);
   expect_same_rows(dir / "whole.h5", out, 0, stop - 1);
   expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, last);
   fs::remove_all(dir);
