@@ -73,7 +73,7 @@ class FrictionOrdering(unittest.TestCase):
                  "--log-level", "warn"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)))
         cls.runs = {}
         for mu, out, p in procs:
-            _, err = p.communicate(timeout=200)
+            _, err = p.communicate(timeout=200 * float(os.environ.get("COSIM_TIMEOUT_SCALE", "1")))
             if p.returncode != 0:
                 raise RuntimeError(f"dem run at μ = {mu} failed ({p.returncode}): {err.decode()}")
             with h5py.File(out, "r") as f:

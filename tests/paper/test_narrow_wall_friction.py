@@ -66,7 +66,7 @@ class NarrowWallFriction(unittest.TestCase):
         }
         cls.com = {}
         for name, job in jobs.items():
-            _, err = job["proc"].communicate(timeout=200)
+            _, err = job["proc"].communicate(timeout=200 * float(os.environ.get("COSIM_TIMEOUT_SCALE", "1")))
             if job["proc"].returncode != 0:
                 raise RuntimeError(f"dem run ({name}) failed ({job['proc'].returncode}): {err.decode()}")
             cls.com[name] = scaled_com(job["out"])
