@@ -9,15 +9,16 @@ What must hold, and why:
   the same run as tapping the floor only (no lid): the centre of mass must agree to round-off at every output
   row. A leak of the side walls' tangential velocity into their normal force would break it.
 * **Ordering.** With the paper's wall friction μ = 0.3 every side-wall contact slides during the pulse (the wall
-  surface moves at up to 0.8 m/s, the particles at a fraction of that) and is pulled up with μ·F_n: the side walls
+  surface moves at up to 0.78 m/s, the particles at a fraction of that) and is pulled up with μ·F_n: the side walls
   shear the packing, and a dense packing dilates when sheared (Reynolds dilatancy), so its centre of mass ends
   higher than after the same tap without that shear (the frictionless-wall run of the identity), and here higher
-  than where it started (the paper's "the centre of mass rises"). The one other motion in these runs is the creep
-  of the reloaded packing; the test asks for the rise to exceed ten times the creep's drift over the same time,
-  measured on the same run in the 50 ms before the pulse (the creep decays, so this over-estimates it).
+  than where it started (the paper's "the centre of mass rises"). The one other motion in these runs is what is
+  left of the settling (the run continues the prepared packing, springs included: kinetic energy <= 3e-9 J/m); the
+  test asks for the rise to exceed ten times that drift, measured on the same run over the 10 ms before the pulse
+  and extrapolated linearly to the end.
 
-One tap, pulse at 0.1 s (the reloaded packing re-settles first, docs/reproduction.md), end 0.35 s: the narrow
-packing's post-tap oscillation is damped within ~0.1 s (the hand runs). Scaled to 1 at the pulse.
+One tap, pulse at 0.01 s, end 0.16 s: the scaled centre of mass of the narrow packing is within 2e-6 of its value
+at the next tap from 0.1 s after the pulse on (the hand run, docs/reproduction.md). Scaled to 1 at the pulse.
 """
 import os
 import subprocess
@@ -30,13 +31,13 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = ROOT / "scenarios" / "paper" / "narrow-all-dry.yaml"
-PULSE, END = 0.1, 0.35   # s
+PULSE, END = 0.01, 0.16   # s
 
 
 def run(exe, out: Path, *overrides) -> dict:
     args = [exe, "run", str(SCENARIO), "--out", str(out), "--force", "--log-level", "warn",
             "--set", f"time.end={END}", "--set", f"tapping.start={PULSE}",
-            "--set", "output.window=[0.099,0.1005]", "--set", "output.interval=5e-3"]
+            "--set", "output.window=[0.009,0.0105]", "--set", "output.interval=5e-3"]
     for o in overrides:
         args += ["--set", o]
     return {"out": out, "proc": subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)}
@@ -80,10 +81,10 @@ class NarrowWallFriction(unittest.TestCase):
     def test_wall_friction_lifts_the_packing(self):
         t, y = self.com["walls"]
         walls, smooth = y[-1], self.com["smooth_all"][1][-1]
-        i0, i1 = np.searchsorted(t, PULSE - 0.05), np.searchsorted(t, PULSE)
+        i0, i1 = 0, np.searchsorted(t, PULSE)   # the whole run before the pulse
         creep = abs(y[i1] - y[i0]) / (t[i1] - t[i0]) * (END - PULSE)
         print(f"\ncentre of mass after one tap: walls with friction {walls:.6f}, frictionless {smooth:.6f}; "
-              f"creep over the same time < {creep:.2e}")
+              f"pre-pulse drift over the same time < {creep:.2e}")
         self.assertGreater(walls, smooth)
         self.assertGreater(walls - 1.0, 10.0 * creep)
 
