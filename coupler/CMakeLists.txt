@@ -1,6 +1,7 @@
 # cosim::coupler — the coupled time loop over cosim.proto, child-process management, HDF5 recording; the
 # `coupler` executable; and the drag-law fluid `drag_fluid`, a second fluid speaking the same protocol.
 add_library(cosim_coupler
+  src/coupled_checkpoint.cpp
   src/coupled_run.cpp
   src/fluid_load_schedule.cpp
   src/interface_relaxation.cpp

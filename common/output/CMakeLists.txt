@@ -9,6 +9,7 @@ add_library(cosim_output
   src/progress.cpp
   src/summary.cpp
   src/checkpoint_file.cpp
+  src/checkpoint_group_reader.cpp
   src/stop_signals.cpp
 )
 add_library(cosim::output ALIAS cosim_output)

@@ -1,5 +1,6 @@
 // coupler run SCENARIO.yaml [--out FILE.h5] [--set key=value]... [--force] [--json]
 //             [--dem-endpoint E] [--fluid-endpoint E] [--log-level L]
+//             [--checkpoint C.h5 [--checkpoint-every S]] [--restart C.h5 --out NEW.h5]
 // Runs the DEM (and the fluid, if the scenario has a fluid section) as child processes coupled over
 // cosim.proto; see docs/coupling.md. Exit codes: 0 ok, 1 a solver failed, 2 bad input, 130 interrupted.
 // coupler keygen DIR NAME... writes CURVE key pairs DIR/NAME.key (public) and DIR/NAME.key_secret (mode 0600)
@@ -25,6 +26,10 @@ int main(int argc, char** argv) {
   run->add_option("--dem-endpoint", command.dem_endpoint, "connect to `dem serve E` started elsewhere");
   run->add_option("--fluid-endpoint", command.fluid_endpoint, "connect to `fluid serve E` started elsewhere");
   run->add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off");
+  run->add_option("--checkpoint", command.checkpoint,
+                  "coupled checkpoint file, written every --checkpoint-every s, on SIGINT/SIGTERM and at the end");
+  run->add_option("--checkpoint-every", command.checkpoint_every, "simulated seconds between checkpoints");
+  run->add_option("--restart", command.restart, "continue from this coupled checkpoint (write to a new --out)");
 
   std::string key_folder;
   std::vector<std::string> key_names;

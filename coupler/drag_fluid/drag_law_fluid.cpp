@@ -60,7 +60,13 @@ wire::StepReply DragLawFluid::step(const wire::StepRequest& request) {
   reply.time = request.time + request.dt;
   reply.loads = drag_law_loads(request.states, drag_coefficient_, core_areas_, fluid_density_, gravity_);
   reply.seconds.compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  time_ = reply.time;
   return reply;
+}
+
+wire::CheckpointDone DragLawFluid::checkpoint(const wire::CheckpointRequest& request) {
+  if (ids_.empty()) throw wire::InvalidRequest("CheckpointRequest before Setup");
+  return {request.path, time_};
 }
 
 }  // namespace cosim::coupler

@@ -25,8 +25,12 @@ class DragLawFluid final : public wire::SolverBackend {
   Started start(const wire::Hello& hello) override;
   wire::Ready accept_setup(const wire::Setup& setup) override;
   wire::StepReply step(const wire::StepRequest& request) override;
+  /// Stateless between steps (the loads depend on the request only): a checkpoint writes nothing, a restore
+  /// reads nothing; both only acknowledge.
+  wire::CheckpointDone checkpoint(const wire::CheckpointRequest& request) override;
 
  private:
+  double time_ = 0.0;               // s, the end of the last step (for CheckpointDone)
   double drag_coefficient_ = 0.0;   // N·s/m² (per m depth)
   double fluid_density_ = 0.0;      // kg/m³
   Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();  // m/s²

@@ -42,6 +42,12 @@ CoupledRun::CoupledRun(const scenario::Scenario& scenario, SolverLink& dem, Solv
       schedule_(scenario.coupling.forces) {}
 
 void CoupledRun::start() {
+  set_up();
+  if (fluid_) solve_fluid();
+  report_state();
+}
+
+void CoupledRun::set_up() {
   const wire::Hello hello{"", scenario_.resolved_yaml, scenario_.source_path.string()};
 
   auto dem_hello = hello;
@@ -75,9 +81,7 @@ void CoupledRun::start() {
     const auto t0 = Clock::now();
     fluid_->request<wire::Ready>(cores_of(dem_setup_, core_ratio));
     seconds_.mesh += seconds_since(t0);
-    solve_fluid();
   }
-  report_state();
 }
 
 bool CoupledRun::finished() const { return time_ >= dem_setup_.end_time - 0.5 * dem_setup_.dt; }

@@ -1,5 +1,6 @@
 #include "cosim/coupler/run_command.hpp"
 
+#include "cosim/coupler/coupled_checkpoint.hpp"
 #include "cosim/coupler/coupled_run.hpp"
 #include "cosim/coupler/run_recorder.hpp"
 #include "cosim/coupler/solver_link.hpp"
@@ -85,11 +86,11 @@ std::unique_ptr<SolverLink> open_solver(const std::string& role, const std::opti
                                         const std::optional<scenario::Endpoint>& scenario_endpoint,
                                         const std::optional<std::string>& executable, const std::string& default_name,
                                         const scenario::Coupling& coupling, const std::optional<CurveKeys>& keys,
-                                        StopSignals& stop) {
+                                        StopSignals* stop) {
   const auto timeout = std::chrono::milliseconds(static_cast<long>(coupling.timeout * 1000.0));
   if (external_endpoint) {
     spdlog::info("{}: connecting to the solver serving at {}{}", role, *external_endpoint, keys ? " (CURVE)" : "");
-    return std::make_unique<SolverLink>(role, *external_endpoint, std::nullopt, timeout, &stop,
+    return std::make_unique<SolverLink>(role, *external_endpoint, std::nullopt, timeout, stop,
                                         channel_options(role, coupling, keys));
   }
   const std::string endpoint = scenario_endpoint ? scenario_endpoint->uri : private_endpoint(role);
@@ -107,7 +108,7 @@ std::unique_ptr<SolverLink> open_solver(const std::string& role, const std::opti
   auto process = SolverProcess::spawn(program, args, role);
   spdlog::info("{}: started {} (pid {}) serving at {}{}", role, program.string(), process.pid(), endpoint,
                keys ? " (CURVE)" : "");
-  return std::make_unique<SolverLink>(role, connect_to, std::move(process), timeout, &stop,
+  return std::make_unique<SolverLink>(role, connect_to, std::move(process), timeout, stop,
                                       channel_options(role, coupling, keys));
 }
 
@@ -129,8 +130,18 @@ int run(const RunCommand& command) {
 
   scenario::Scenario scenario;
   std::optional<CurveKeys> curve_keys;
+  std::optional<CouplerCheckpoint> restart;
   try {
+    if (command.checkpoint_every && !(*command.checkpoint_every > 0.0))
+      throw std::invalid_argument("--checkpoint-every must be > 0 s, got " + std::to_string(*command.checkpoint_every));
+    if (command.checkpoint_every && !command.checkpoint)
+      throw std::invalid_argument("--checkpoint-every needs --checkpoint FILE");
     scenario = scenario::load_scenario(command.scenario_file, command.overrides);
+    if (command.restart) {
+      restart = read_coupler_checkpoint(*command.restart);
+      if (restart->scenario_yaml != scenario.resolved_yaml)
+        spdlog::warn("{}: the scenario differs from the one the checkpoint was written with", command.restart->string());
+    }
     // Endpoints that cannot work are bad input too: found before any file or process is created.
     if (scenario.coupling.dem_endpoint) connect_uri(*scenario.coupling.dem_endpoint, "dem");
     if (scenario.coupling.fluid_endpoint) connect_uri(*scenario.coupling.fluid_endpoint, "fluid");
@@ -172,28 +183,55 @@ int run(const RunCommand& command) {
   int exit_code = kExitOk;
   try {
     const auto& c = scenario.coupling;
-    dem = open_solver("dem", command.dem_endpoint, c.dem_endpoint, c.dem_executable, "dem", c, curve_keys, stop);
+    // With checkpoints a signal is taken only between two coupled steps (the loop below), where the state is
+    // whole and can be written; without, it also ends a wait on a solver.
+    StopSignals* stop_in_waits = command.checkpoint ? nullptr : &stop;
+    dem = open_solver("dem", command.dem_endpoint, c.dem_endpoint, c.dem_executable, "dem", c, curve_keys,
+                      stop_in_waits);
     if (wet)
       fluid = open_solver("fluid", command.fluid_endpoint, c.fluid_endpoint, c.fluid_executable,
-                          default_fluid_program(scenario), c, curve_keys, stop);
+                          default_fluid_program(scenario), c, curve_keys, stop_in_waits);
     // The recorder needs to know whether fluid frames carry fields: only known after the handshake, which
     // CoupledRun::start does; the FEM fluid provides them, the drag law does not.
     recorder.emplace(*file, scenario, wet, wet && c.fluid_solver == scenario::FluidSolver::fem);
     run.emplace(scenario, *dem, fluid.get(), *recorder);
-    run->start();
+    if (restart) {
+      run->resume(*command.restart, restart->run);
+      recorder->resume(restart->output);
+      spdlog::info("restarting from {} at {}", command.restart->string(), where(*run));
+    } else {
+      run->start();
+    }
+    std::optional<CheckpointSchedule> checkpoints;
+    if (command.checkpoint) checkpoints.emplace(command.checkpoint_every.value_or(0.0), run->time(), run->dt());
     output::ProgressReporter progress(dem ? run->dem_setup().end_time : scenario.time.end);
     while (!run->finished()) {
       // Also checked while waiting for a solver; here it is seen even when every reply arrives at once.
       if (const auto signal = stop.pending()) throw StopRequested(*signal);
       run->advance();
       progress.update(run->time(), static_cast<std::int64_t>(run->step()));
+      if (checkpoints && checkpoints->due(run->time())) {
+        write_coupled_checkpoint(*command.checkpoint, *run, *recorder, scenario.resolved_yaml);
+        checkpoints->written(run->time());
+      }
     }
     progress.finish(run->time(), static_cast<std::int64_t>(run->step()));
+    if (command.checkpoint) write_coupled_checkpoint(*command.checkpoint, *run, *recorder, scenario.resolved_yaml);
     run->shut_down();
   } catch (const StopRequested& e) {
     spdlog::warn("{} at {}: stopping the solvers; the output keeps every finished frame", e.what(),
                  run ? where(*run) : std::string("start-up"));
     exit_code = kExitInterrupted;
+    if (run && command.checkpoint) {
+      try {  // between two coupled steps (signals are taken only there when checkpointing)
+        write_coupled_checkpoint(*command.checkpoint, *run, *recorder, scenario.resolved_yaml);
+        spdlog::warn("checkpoint written at {}; continue with: coupler run {} --restart {} --out NEW.h5", where(*run),
+                     command.scenario_file.string(), command.checkpoint->string());
+      } catch (const std::exception& failure) {
+        spdlog::error("no checkpoint written: {}", failure.what());
+        exit_code = kExitSolverFailed;
+      }
+    }
     if (run) run->shut_down();
   } catch (const std::exception& e) {
     spdlog::error("{}{}", run ? where(*run) + ": " : std::string(), e.what());

@@ -5,9 +5,14 @@
 //                   (only when the request carries loads: a dry run then steps exactly like `dem run`); reply the
 //                   states and wall velocities at the new time. With `repeat` (implicit coupling) the state from
 //                   before the last request is restored first; it is kept only when coupling.scheme is implicit.
+//   CheckpointRequest -> write Simulation::state() into the group /dem of the coupled checkpoint file
+//                   (dem::write_state, the layout of `dem run`'s checkpoints), or restore it from there
+// A prepared packing (particles.from a `dem prepare` file) continues with its stored springs, as in `dem run`.
 #include "serve.hpp"
 
+#include "cosim/dem/checkpoint.hpp"
 #include "cosim/dem/from_scenario.hpp"
+#include "cosim/output/checkpoint_file.hpp"
 #include "cosim/dem/simulation.hpp"
 #include "cosim/dem/simulation_state.hpp"
 #include "cosim/scenario/loader.hpp"
@@ -42,7 +47,12 @@ class DemServer final : public wire::SolverBackend {
  public:
   Started start(const wire::Hello& hello) override {
     const auto s = scenario::parse_scenario(hello.scenario_yaml, hello.scenario_name);
-    sim_.emplace(particles_from(s), parameters_from(s));
+    // As `dem run` does (dem/src/commands.cpp): a prepared packing's contact memory and history continue.
+    auto particles = particles_from(s);
+    const std::optional<SimulationState> prepared = prepared_state(s);
+    if (prepared) adopt_prepared_particles(particles, *prepared);
+    sim_.emplace(std::move(particles), parameters_from(s));
+    if (prepared) continue_prepared(*sim_, *prepared);
     keep_start_state_ = s.coupling.scheme == scenario::CouplingScheme::implicit_iterated;
     wire::Setup setup;
     setup.box = {s.box.width, s.box.height, s.box.lid};
@@ -116,7 +126,34 @@ class DemServer final : public wire::SolverBackend {
     return reply;
   }
 
+  wire::CheckpointDone checkpoint(const wire::CheckpointRequest& request) override {
+    if (!sim_) throw wire::InvalidRequest("CheckpointRequest before Hello");
+    if (!request.restore) {
+      output::H5File file = output::open_checkpoint_for_writing(request.path);
+      write_state(file, kGroup, sim_->state());
+      file.close();
+      return {request.path, sim_->time()};
+    }
+    SimulationState state;
+    try {
+      state = read_state(output::open_checkpoint(request.path), kGroup);
+    } catch (const output::OutputError& e) {
+      throw wire::InvalidRequest(e.what());
+    }
+    if (state.step_count < 0 || static_cast<std::uint64_t>(state.step_count) != request.next_step)
+      throw wire::InvalidRequest(request.path + ": the DEM state is at step " + std::to_string(state.step_count) +
+                                 ", the coupler continues with step " + std::to_string(request.next_step));
+    try {
+      sim_->restore(state);  // another dt, particle count or body is refused, and nothing changes
+    } catch (const std::invalid_argument& e) {
+      throw wire::InvalidRequest(request.path + ": " + e.what());
+    }
+    start_state_.reset();  // a restart continues between two steps: there is nothing to repeat
+    return {request.path, sim_->time()};
+  }
+
  private:
+  static constexpr const char* kGroup = "/dem";  ///< this solver's group in a coupled checkpoint
   std::optional<Simulation> sim_;
   double end_time_ = 0.0;                     ///< s, the scenario's time.end
   bool keep_start_state_ = false;             ///< implicit coupling: steps may be repeated

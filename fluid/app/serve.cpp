@@ -6,11 +6,14 @@
 //                   pressure part eq. (6) and viscous part eqs. (7)-(8), torques about the core centroid (which
 //                   is the particle's centre of mass: the core is the outline scaled about it)
 //   FrameRequest -> mesh vertices, triangles, velocity and pressure at the vertices
+//   CheckpointRequest -> write PoreFlow::snapshot() into the group /fluid of the coupled checkpoint file
+//                   (fluid::write_state), or restore it from there (after the Setup of a restart)
 #include "serve.hpp"
 
 #include "cosim/fluid/pore_flow.hpp"
 #include "cosim/fluid/pore_flow_scenario.hpp"
 #include "cosim/fluid/pore_flow_state.hpp"
+#include "cosim/output/checkpoint_file.hpp"
 #include "cosim/scenario/loader.hpp"
 #include "cosim/version.hpp"
 #include "cosim/wire/solver_server.hpp"
@@ -108,6 +111,24 @@ class PoreFlowServer final : public wire::SolverBackend {
     reply.remeshes = static_cast<std::uint32_t>(result.remesh_count - remeshes_);
     remeshes_ = result.remesh_count;
     return reply;
+  }
+
+  wire::CheckpointDone checkpoint(const wire::CheckpointRequest& request) override {
+    if (!flow_) throw wire::InvalidRequest("CheckpointRequest before Setup");
+    if (!request.restore) {
+      output::H5File file = output::open_checkpoint_for_writing(request.path);
+      write_state(file, "/fluid", flow_->snapshot());
+      file.close();
+      return {request.path, flow_->time()};
+    }
+    try {
+      flow_->restore(read_state(output::open_checkpoint(request.path), "/fluid"));  // refused: nothing changes
+    } catch (const std::exception& e) {  // OutputError (file), std::invalid_argument (not this pore space)
+      throw wire::InvalidRequest(e.what());
+    }
+    remeshes_ = flow_->remesh_count();
+    start_state_.reset();  // a restart continues between two steps: there is nothing to repeat
+    return {request.path, flow_->time()};
   }
 
   wire::FluidFrame frame(const wire::FrameRequest& request) override {

@@ -18,3 +18,9 @@ cosim_add_test(NAME test_checkpoint_prepared_springs
   LIBS cosim::output
   LABELS system TIMEOUT 120)
 add_dependencies(test_checkpoint_prepared_springs dem)
+# Coupled checkpoints (coupler run --checkpoint / --restart) with the drag-law and the FEM fluid, a killed fluid.
+cosim_add_test(NAME test_checkpoint_coupled_restart
+  SOURCES test_coupled_restart.cpp coupled_run_files.cpp
+  LIBS cosim::output
+  LABELS system TIMEOUT 240)
+add_dependencies(test_checkpoint_coupled_restart coupler dem fluid drag_fluid)

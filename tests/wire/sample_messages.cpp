@@ -73,7 +73,9 @@ std::vector<Message> every_message() {
           FrameRequest{9},
           sample_fluid_frame(),
           ErrorReport{"mesh inverted", true, 17},
-          Shutdown{"end of run"}};
+          Shutdown{"end of run"},
+          CheckpointRequest{"/tmp/run/checkpoint.h5.tmp", true, 1234},
+          CheckpointDone{"/tmp/run/checkpoint.h5.tmp", 0.0125}};
 }
 
 }  // namespace cosim::wire::testing

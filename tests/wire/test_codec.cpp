@@ -153,5 +153,12 @@ TEST(WireCodec, RejectsUnknownEnumValues) {
   EXPECT_THROW(decode(env.SerializeAsString(), "dem"), WireError);
 }
 
+TEST(WireCodec, RejectsCheckpointRequestsWithoutAPathAndDonesWithANonFiniteTime) {
+  EXPECT_EQ(wire_error_of([] { decode(encode(CheckpointRequest{"", false, 0}), "coupler"); }),
+            "wire: message from 'coupler' (CheckpointRequest): path is empty");
+  EXPECT_EQ(wire_error_of([] { decode(encode(CheckpointDone{"c.h5", std::nan("")}), "dem"); }),
+            "wire: message from 'dem' (CheckpointDone): time is not finite (nan)");
+}
+
 }  // namespace
 }  // namespace cosim::wire

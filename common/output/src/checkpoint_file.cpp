@@ -22,18 +22,20 @@ void sync_path(const std::filesystem::path& path, int flags) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, std::string_view program,
-                      const std::function<void(H5File&)>& write) {
+std::filesystem::path begin_checkpoint(const std::filesystem::path& path, std::string_view program,
+                                       const std::function<void(H5File&)>& write) {
   std::filesystem::path temporary = path;
   temporary += ".tmp";
-  {
-    H5File file = H5File::create(temporary, OverwritePolicy::kOverwrite);
-    file.set_attribute("/", "format", kCheckpointFormat);
-    file.set_attribute("/", "version", kCheckpointVersion);
-    file.set_attribute("/", "program", program);
-    write(file);
-    file.close();
-  }
+  H5File file = H5File::create(temporary, OverwritePolicy::kOverwrite);
+  file.set_attribute("/", "format", kCheckpointFormat);
+  file.set_attribute("/", "version", kCheckpointVersion);
+  file.set_attribute("/", "program", program);
+  write(file);
+  file.close();
+  return temporary;
+}
+
+void commit_checkpoint(const std::filesystem::path& temporary, const std::filesystem::path& path) {
   sync_path(temporary, O_RDONLY);
   if (std::rename(temporary.c_str(), path.c_str()) != 0)
     throw OutputError(path.string() + ": cannot rename " + temporary.string() + " onto it: " + std::strerror(errno));
@@ -41,8 +43,14 @@ void write_checkpoint(const std::filesystem::path& path, std::string_view progra
   sync_path(directory, O_RDONLY | O_DIRECTORY);
 }
 
-H5File open_checkpoint(const std::filesystem::path& path) {
-  H5File file = H5File::open_read(path);
+void write_checkpoint(const std::filesystem::path& path, std::string_view program,
+                      const std::function<void(H5File&)>& write) {
+  commit_checkpoint(begin_checkpoint(path, program, write), path);
+}
+
+namespace {
+
+void check_format(const H5File& file, const std::filesystem::path& path) {
   if (!file.has_attribute("/", "format") || file.string_attribute("/", "format") != kCheckpointFormat)
     throw OutputError(path.string() + ": not a cosim-granular checkpoint (no root attribute format = \"" +
                       std::string(kCheckpointFormat) + "\")");
@@ -52,6 +60,19 @@ H5File open_checkpoint(const std::filesystem::path& path) {
   if (version != kCheckpointVersion)
     throw OutputError(path.string() + ": checkpoint version " + std::to_string(version) + ", this program reads version " +
                       std::to_string(kCheckpointVersion));
+}
+
+}  // namespace
+
+H5File open_checkpoint(const std::filesystem::path& path) {
+  H5File file = H5File::open_read(path);
+  check_format(file, path);
+  return file;
+}
+
+H5File open_checkpoint_for_writing(const std::filesystem::path& path) {
+  H5File file = H5File::open_write(path);
+  check_format(file, path);
   return file;
 }
 

@@ -109,6 +109,21 @@ H5File H5File::open_read(const std::filesystem::path& path) {
   return H5File(std::move(file), path, false);
 }
 
+H5File H5File::open_write(const std::filesystem::path& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw OutputError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(path, error)) throw OutputError(path.string() + ": not a regular file");
+  QuietHdf5Errors quiet;
+  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+  if (is_hdf5 == 0) throw OutputError(path.string() + ": not an HDF5 file");
+  detail::Handle file(is_hdf5 > 0 ? H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT) : -1, H5Fclose);
+  if (!file.valid()) {
+    throw OutputError(path.string() + ": cannot open HDF5 file for writing (truncated, damaged or read-only): " +
+                      hdf5_reason());
+  }
+  return H5File(std::move(file), path, true);
+}
+
 void H5File::flush() {
   QuietHdf5Errors quiet;
   if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) throw OutputError(where("cannot flush: " + hdf5_reason()));

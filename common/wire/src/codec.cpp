@@ -204,6 +204,17 @@ struct Encoder {
     p->set_step(m.step);
   }
   void operator()(const Shutdown& m) { env.mutable_shutdown()->set_reason(m.reason); }
+  void operator()(const CheckpointRequest& m) {
+    auto* p = env.mutable_checkpoint_request();
+    p->set_path(m.path);
+    p->set_restore(m.restore);
+    p->set_next_step(m.next_step);
+  }
+  void operator()(const CheckpointDone& m) {
+    auto* p = env.mutable_checkpoint_done();
+    p->set_path(m.path);
+    p->set_time(m.time);
+  }
 };
 
 // ---- decoding -------------------------------------------------------------------------------------------
@@ -413,6 +424,17 @@ FluidFrame get(const pb::FluidFrame& p, const Checker& check) {
 ErrorReport get(const pb::Error& p, const Checker&) { return {p.message(), p.has_step(), p.step()}; }
 Shutdown get(const pb::Shutdown& p, const Checker&) { return {p.reason()}; }
 
+CheckpointRequest get(const pb::CheckpointRequest& p, const Checker& check) {
+  if (p.path().empty()) check.fail("path is empty");
+  if (p.path().find('\0') != std::string::npos) check.fail("path contains a NUL character");
+  return {p.path(), p.restore(), p.next_step()};
+}
+
+CheckpointDone get(const pb::CheckpointDone& p, const Checker& check) {
+  check.finite(p.time(), "time");
+  return {p.path(), p.time()};
+}
+
 const char* body_name(pb::Envelope::BodyCase body) {
   switch (body) {
     case pb::Envelope::kHello: return "Hello";
@@ -425,6 +447,8 @@ const char* body_name(pb::Envelope::BodyCase body) {
     case pb::Envelope::kFluidFrame: return "FluidFrame";
     case pb::Envelope::kError: return "Error";
     case pb::Envelope::kShutdown: return "Shutdown";
+    case pb::Envelope::kCheckpointRequest: return "CheckpointRequest";
+    case pb::Envelope::kCheckpointDone: return "CheckpointDone";
     case pb::Envelope::BODY_NOT_SET: break;
   }
   return "no body";
@@ -463,6 +487,8 @@ Message decode(std::string_view bytes, std::string_view peer, std::size_t max_by
     case pb::Envelope::kFluidFrame: return get(env.fluid_frame(), check);
     case pb::Envelope::kError: return get(env.error(), check);
     case pb::Envelope::kShutdown: return get(env.shutdown(), check);
+    case pb::Envelope::kCheckpointRequest: return get(env.checkpoint_request(), check);
+    case pb::Envelope::kCheckpointDone: return get(env.checkpoint_done(), check);
     case pb::Envelope::BODY_NOT_SET: break;
   }
   check.fail("envelope has no body");
@@ -471,7 +497,7 @@ Message decode(std::string_view bytes, std::string_view peer, std::size_t max_by
 std::string_view message_name(const Message& message) {
   static constexpr std::string_view names[] = {"Hello",       "Handshake",  "Setup",        "Ready",
                                                "StepRequest", "StepReply",  "FrameRequest", "FluidFrame",
-                                               "Error",       "Shutdown"};
+                                               "Error",       "Shutdown",   "CheckpointRequest", "CheckpointDone"};
   return names[message.index()];
 }
 

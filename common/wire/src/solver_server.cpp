@@ -17,6 +17,10 @@ FluidFrame SolverBackend::frame(const FrameRequest&) {
   throw InvalidRequest("this solver provides no fluid fields");
 }
 
+CheckpointDone SolverBackend::checkpoint(const CheckpointRequest&) {
+  throw InvalidRequest("this solver cannot write or restore checkpoints");
+}
+
 namespace {
 
 /// Thrown from the wait hook when the coupler that spawned us is gone.
@@ -75,6 +79,12 @@ bool answer(Channel& channel, SolverBackend& backend, Message& request, std::uin
     channel.send(backend.accept_setup(*setup));
   } else if (auto* frame = std::get_if<FrameRequest>(&request)) {
     channel.send(backend.frame(*frame));
+  } else if (auto* checkpoint = std::get_if<CheckpointRequest>(&request)) {
+    channel.send(backend.checkpoint(*checkpoint));
+    if (checkpoint->restore) {  // a restarted solver continues the run's step numbering; nothing to repeat
+      next_step = checkpoint->next_step;
+      last_step = checkpoint->next_step;
+    }
   } else if (std::holds_alternative<Shutdown>(request)) {
     channel.send(Shutdown{"acknowledged"});
     return false;

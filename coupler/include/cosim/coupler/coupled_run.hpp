@@ -18,6 +18,7 @@
 //   restores its start-of-step state first.
 #pragma once
 
+#include "cosim/coupler/coupled_run_state.hpp"
 #include "cosim/coupler/fluid_load_schedule.hpp"
 #include "cosim/coupler/interface_relaxation.hpp"
 #include "cosim/coupler/run_observer.hpp"
@@ -25,6 +26,7 @@
 #include "cosim/scenario/scenario.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 namespace cosim::coupler {
@@ -55,6 +57,15 @@ class CoupledRun {
   /// Handshakes (checking kind and capabilities), the DEM's Setup, the fluid's Setup (cores) and the first
   /// fluid solve; reports the initial state.
   void start();
+  /// A restart (coupled_checkpoint.cpp): the set-up of start() (handshakes and Setups, no fluid solve, no
+  /// output), then each solver restores its part of `checkpoint` (CheckpointRequest, restore) and the coupler
+  /// continues from `state`. Throws SolverFailed if a solver refuses or is at another time.
+  void resume(const std::filesystem::path& checkpoint, const CoupledRunState& state);
+  /// Asks each solver to add its part to the checkpoint file `checkpoint` (created by the caller, closed).
+  /// Only between two advance() calls.
+  void checkpoint_solvers(const std::filesystem::path& checkpoint);
+  /// The coupler's own state between two advance() calls (coupled_checkpoint.cpp).
+  CoupledRunState state() const;
   /// True once time() has reached the end time (within half a step).
   bool finished() const;
   /// One DEM step, preceded by a fluid solve when one is due. @pre start() was called.
@@ -76,6 +87,8 @@ class CoupledRun {
  private:
   /// Fluid step to the current DEM state; `repeat`: redo the last one from its start state. Returns the loads.
   wire::StepReply fluid_step(bool repeat, double dt_fluid);
+  /// Handshakes (checking kind and capabilities), the DEM's Setup and the fluid's Setup (cores).
+  void set_up();
   /// Records a fluid solution at the current time as the latest one.
   void accept_fluid(wire::StepReply reply);
   void solve_fluid() { accept_fluid(fluid_step(false, every_ * dem_setup_.dt)); }

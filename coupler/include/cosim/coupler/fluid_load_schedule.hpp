@@ -32,6 +32,13 @@ class FluidLoadSchedule {
   std::vector<wire::Load> loads_at(double time) const;
   /// dF/dt of loads_at (zero when held or with one solution), N/m/s and N·m/m/s. @pre !empty().
   std::vector<wire::Load> slopes() const;
+  /// The two solutions held (for checkpoints), and putting them back.
+  const std::optional<FluidSample>& previous() const { return previous_; }
+  const std::optional<FluidSample>& latest() const { return latest_; }
+  void restore(std::optional<FluidSample> previous, std::optional<FluidSample> latest) {
+    previous_ = std::move(previous);
+    latest_ = std::move(latest);
+  }
 
  private:
   scenario::CouplingForces mode_;

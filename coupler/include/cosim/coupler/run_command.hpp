@@ -17,6 +17,11 @@ struct RunCommand {
   bool json = false;                              ///< --json: one line of JSON on stdout at the end
   std::optional<std::string> dem_endpoint;        ///< connect to a DEM already serving there (no spawn)
   std::optional<std::string> fluid_endpoint;      ///< connect to a fluid already serving there (no spawn)
+  /// Coupled checkpoints (coupled_checkpoint.hpp): written every `checkpoint_every` simulated seconds, on
+  /// SIGINT/SIGTERM (then the run stops: exit 130) and at the end.
+  std::optional<std::filesystem::path> checkpoint;
+  std::optional<double> checkpoint_every;         ///< s
+  std::optional<std::filesystem::path> restart;   ///< continue from this coupled checkpoint (write a new --out)
 };
 
 /// Exit codes of `coupler run`.

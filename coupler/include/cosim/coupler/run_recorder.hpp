@@ -25,6 +25,8 @@ class OutputSchedule {
   bool due(double time) const;
   /// Records that the state at `time` was written.
   void written(double time);
+  double next_output() const { return next_; }          ///< s (checkpoints)
+  void set_next_output(double time) { next_ = time; }   ///< a restart continues the schedule's phase
 
  private:
   double interval_;
@@ -43,6 +45,18 @@ class RunRecorder final : public RunObserver {
   void on_state(const StepState& state, const wire::FluidFrame* fluid_frame) override;
 
   std::optional<Eigen::Vector2d> last_com() const { return last_com_; }
+
+  /// Where the output stands, for a coupled checkpoint: the schedule's next output time and the last step
+  /// written. resume() puts it back (after on_setup), so a restart writes the frames the run would have.
+  struct Phase {
+    double next_output = 0.0;                 ///< s
+    std::optional<std::uint64_t> last_written;
+  };
+  Phase phase() const { return {schedule_->next_output(), last_written_}; }
+  void resume(const Phase& phase) {
+    schedule_->set_next_output(phase.next_output);
+    last_written_ = phase.last_written;
+  }
 
  private:
   void write_fluid(const StepState& state, const wire::FluidFrame* fluid_frame);

@@ -23,6 +23,16 @@ inline constexpr std::int64_t kCheckpointVersion = 1;
 void write_checkpoint(const std::filesystem::path& path, std::string_view program,
                       const std::function<void(H5File&)>& write);
 
+/// A checkpoint written in parts by several processes (a coupled checkpoint: the coupler, then each solver adds
+/// its group): begin_checkpoint creates "<path>.tmp" with the root attributes and `write`'s content and closes
+/// it; the parts are added with open_checkpoint_for_writing; commit_checkpoint fsyncs it and renames it onto
+/// <path>. Until the commit <path> is the previous checkpoint, untouched. Returns the temporary path.
+std::filesystem::path begin_checkpoint(const std::filesystem::path& path, std::string_view program,
+                                       const std::function<void(H5File&)>& write);
+void commit_checkpoint(const std::filesystem::path& temporary, const std::filesystem::path& path);
+/// Opens a checkpoint (format and version checked as open_checkpoint does) to add a part to it.
+H5File open_checkpoint_for_writing(const std::filesystem::path& path);
+
 /// Opens a checkpoint for reading. OutputError "<path>: no such file" / "not an HDF5 file" / "truncated or
 /// damaged" (from H5File), "<path>: not a cosim-granular checkpoint (no format attribute)" for a foreign HDF5
 /// file, "<path>: checkpoint version N, this program reads version 1".

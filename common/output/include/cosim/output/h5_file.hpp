@@ -118,6 +118,8 @@ class H5File {
   // Opens an existing file read-only. Errors: "<path>: no such file", "<path>: not an HDF5 file",
   // "<path>: cannot open HDF5 file (truncated or damaged): ...".
   static H5File open_read(const std::filesystem::path& path);
+  // Opens an existing file for reading and writing (the same errors as open_read).
+  static H5File open_write(const std::filesystem::path& path);
 
   H5File(H5File&&) noexcept = default;
   H5File& operator=(H5File&&) noexcept = default;

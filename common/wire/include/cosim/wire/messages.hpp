@@ -178,8 +178,24 @@ struct Shutdown {
   friend bool operator==(const Shutdown&, const Shutdown&) = default;
 };
 
+/// coupler -> solver, between steps: write this solver's part of a coupled checkpoint into `path` (restore =
+/// false), or load it from there (restore = true; the next StepRequest is `next_step`). See cosim.proto.
+struct CheckpointRequest {
+  std::string path;
+  bool restore = false;
+  std::uint64_t next_step = 0;
+  friend bool operator==(const CheckpointRequest&, const CheckpointRequest&) = default;
+};
+
+/// solver -> coupler: the state is written or restored; `time` is the solver's time in it, s.
+struct CheckpointDone {
+  std::string path;
+  double time = 0.0;
+  friend bool operator==(const CheckpointDone&, const CheckpointDone&) = default;
+};
+
 using Message = std::variant<Hello, Handshake, Setup, Ready, StepRequest, StepReply, FrameRequest, FluidFrame,
-                             ErrorReport, Shutdown>;
+                             ErrorReport, Shutdown, CheckpointRequest, CheckpointDone>;
 
 /// Name of the message type held, as in cosim.proto ("StepReply", ...), for error messages.
 std::string_view message_name(const Message& message);

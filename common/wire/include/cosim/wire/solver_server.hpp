@@ -7,6 +7,9 @@
 //   <- Setup (a fluid)  -> Ready
 //   <- StepRequest      -> StepReply          (repeated)
 //   <- FrameRequest     -> FluidFrame         (when the coupler writes an output frame; fluids only)
+//   <- CheckpointRequest -> CheckpointDone    (between steps: write this solver's part of a coupled checkpoint,
+//                                              or, after the set-up of a restart, load it; the next StepRequest
+//                                              is then the request's next_step)
 //   <- Shutdown         -> Shutdown           (then serve() returns 0)
 // A request that is rejected — it does not decode or validate (codec.hpp), comes out of order, or the backend
 // throws InvalidRequest before applying anything — is answered with an ErrorReport naming the message and the
@@ -55,6 +58,10 @@ class SolverBackend {
   virtual StepReply step(const StepRequest& request) = 0;
   /// The current mesh and fields (solvers with provides_fluid_fields only).
   virtual FluidFrame frame(const FrameRequest& request);
+  /// Writes this solver's state into its group of the checkpoint file `request.path` (restore = false), or
+  /// restores it from there (restore = true). A state that does not fit is refused with InvalidRequest and
+  /// changes nothing. The default refuses: a solver without checkpoints.
+  virtual CheckpointDone checkpoint(const CheckpointRequest& request);
 };
 
 struct ServeOptions {

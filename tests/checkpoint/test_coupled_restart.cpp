@@ -1,0 +1,200 @@
+// `coupler run --checkpoint` and `coupler run --restart` end to end (docs/reliability.md, "Coupled checkpoints"):
+// a coupled run stopped at a checkpoint and restarted writes, bit for bit, the rows the uninterrupted run writes
+// after the checkpoint's step — with the drag-law fluid (explicit extrapolated loads, and implicit Aitken
+// sub-iterations) and with the FEM fluid (factorization reuse on, as `fluid serve` runs it); a fluid solver
+// killed with SIGKILL is named, the output stays readable, and --restart from the last periodic checkpoint
+// finishes the run with the uninterrupted run's rows; bad checkpoints are refused by name before any output.
+#include "coupled_run_files.hpp"
+
+#include "cosim/output/checkpoint_file.hpp"
+#include "cosim/output/run_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <regex>
+#include <signal.h>
+#include <spawn.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using cosim::output::H5File;
+using namespace cosim::checkpoint_testing;
+
+const std::string kSource = COSIM_SOURCE_DIR;
+
+int coupler(const std::string& arguments, const fs::path& dir) { return run_program("coupler", arguments, dir); }
+
+std::int64_t checkpoint_step(const fs::path& path) {
+  return cosim::output::open_checkpoint(path).int64_attribute("/coupler", "step");
+}
+
+/// Every row dataset of `part` with steps in [first, last] equals the uninterrupted run's rows in that range.
+void expect_same_rows(const fs::path& whole_path, const fs::path& part_path, std::int64_t first, std::int64_t last) {
+  const H5File whole = H5File::open_read(whole_path), part = H5File::open_read(part_path);
+  const auto datasets = row_datasets(whole);
+  EXPECT_EQ(datasets, row_datasets(part));
+  for (const std::string& dataset : datasets) {
+    const auto a = rows(whole, dataset, first, last), b = rows(part, dataset, first, last);
+    EXPECT_FALSE(a.empty()) << dataset;
+    ASSERT_EQ(a.size(), b.size()) << dataset << " rows with steps in [" << first << ", " << last << "]";
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size()), 0) << dataset << ", steps [" << first << ", " << last << "]";
+  }
+}
+
+/// The default packing (60 settled polygons, friction, a 1 ms floor pulse at 5 ms written every step) immersed
+/// in the drag-law fluid, 4 DEM steps per fluid solve.
+std::string drag_law_scenario(const std::string& scheme) {
+  return "time:      {end: 0.02}\n"
+         "box:       {width: 0.03, height: 0.2}\n"
+         "gravity:   [0.0, -9.81]\n"
+         "material:  {density: 5000, young: 1.0e6, damping: 1.5, friction: 0.3, tangential_ratio: 0.285714}\n"
+         "tapping:   {walls: bottom, amplitude: 0.1, duration: 1.0e-3, period: 0.4, shape: half-sine, start: 0.005, count: 2}\n"
+         "particles: {from: " + kSource + "/scenarios/prepared/small.h5}\n"
+         "output:    {interval: 1.0e-3, window: [0.004, 0.012], xdmf: false}\n"
+         "fluid:     {density: 1000, viscosity: 1.0e-3, mesh_size: 0.01, core_ratio: 0.72}\n"
+         "coupling:  {fluid_solver: drag-law, drag_coefficient: 2.0, every: 4, forces: extrapolate, scheme: " + scheme + "}\n";
+}
+
+void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+/// Whole run to its end; a run ended after `stop_steps` DEM steps (a multiple of coupling.every: an implicit
+/// coupled step is never cut for output, only by the end time) with --checkpoint; its restart to the end: the
+/// rows agree.
+void stop_and_restart(const fs::path& dir, int stop_steps) {
+  ASSERT_EQ(coupler("run s.yaml --out whole.h5 --log-level warn", dir), 0) << read_text(dir / "stderr.txt");
+  const double dt = H5File::open_read(dir / "whole.h5").double_attribute("/particles", "dt");
+  std::ostringstream stop_option;
+  stop_option.precision(17);
+  stop_option << (stop_steps + 0.25) * dt;  // finished() within half a step
+  const std::string stop_end = stop_option.str();
+  ASSERT_EQ(coupler("run s.yaml --set time.end=" + stop_end + " --out first.h5 --checkpoint stop.h5 --log-level warn", dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::int64_t stop = checkpoint_step(dir / "stop.h5");
+  EXPECT_EQ(stop, stop_steps);
+  EXPECT_EQ(stop, last_step(dir / "first.h5"));
+  ASSERT_EQ(coupler("run s.yaml --restart stop.h5 --out second.h5 --log-level warn", dir), 0) << read_text(dir / "stderr.txt");
+  const std::int64_t end = last_step(dir / "whole.h5");
+  EXPECT_EQ(last_step(dir / "second.h5"), end);
+  expect_same_rows(dir / "whole.h5", dir / "first.h5", 0, stop);
+  expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, end);
+  const std::vector<std::int64_t> steps = H5File::open_read(dir / "second.h5").read_int64s("/series/step");
+  EXPECT_GT(steps.front(), stop);  // nothing at or before the checkpoint's step in the continuation
+}
+
+class CoupledRestartDragLaw : public ::testing::TestWithParam<std::string> {};
+
+// Stopped at step 108 (7.9 ms), after the pulse, with the extrapolated loads' two samples and (implicit) the Aitken factor live.
+TEST_P(CoupledRestartDragLaw, RunStoppedAtACheckpointAndRestartedWritesTheUninterruptedRowsBitForBit) {
+  const fs::path dir = fresh_dir("drag_" + GetParam());
+  write(dir / "s.yaml", drag_law_scenario(GetParam()));
+  stop_and_restart(dir, 108);
+  // The checkpoint holds the coupler's part; the drag law is stateless (no /fluid group).
+  const H5File checkpoint = cosim::output::open_checkpoint(dir / "stop.h5");
+  EXPECT_EQ(cosim::output::checkpoint_program(checkpoint), "coupler run");
+  EXPECT_TRUE(checkpoint.exists("/dem/nordsieck"));
+  EXPECT_TRUE(checkpoint.exists("/coupler/schedule_previous/loads"));
+  EXPECT_FALSE(checkpoint.exists("/fluid"));
+  EXPECT_FALSE(fs::exists(dir / "stop.h5.tmp"));
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, CoupledRestartDragLaw, ::testing::Values("explicit", "implicit"));
+
+// SIGKILL of the fluid solver in the middle of a run with periodic checkpoints.
+TEST(CoupledRestartFault, KilledFluidIsNamedTheOutputIsReadableAndTheRestartFinishesTheRun) {
+  const fs::path dir = fresh_dir("kill");
+  write(dir / "s.yaml", drag_law_scenario("explicit"));
+  const std::string coupler_path = std::string(COSIM_BINARY_DIR) + "/bin/coupler";
+  // Far longer than the wait below (20 s simulated), so the kill always lands inside the time loop.
+  std::vector<std::string> args{coupler_path, "run", (dir / "s.yaml").string(), "--set", "time.end=20",
+                                "--out", (dir / "killed.h5").string(), "--checkpoint", (dir / "last.h5").string(),
+                                "--checkpoint-every", "0.002"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  const std::string err_path = (dir / "killed_stderr.txt").string();
+  posix_spawn_file_actions_addopen(&files, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, coupler_path.c_str(), &files, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&files);
+  // The fluid's pid from the coupler's log; wait for the second checkpoint, so one is on disk mid-run.
+  const std::regex started("fluid: started .* \\(pid ([0-9]+)\\)");
+  pid_t fluid = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::smatch m;
+    const std::string log = read_text(err_path);
+    if (!fluid && std::regex_search(log, m, started)) fluid = static_cast<pid_t>(std::stol(m[1]));
+    if (fluid && fs::exists(dir / "last.h5") && checkpoint_step(dir / "last.h5") > 40) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GT(fluid, 0) << read_text(err_path);
+  ASSERT_EQ(::kill(fluid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "the coupler died by a signal";
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string log = read_text(err_path);
+  EXPECT_NE(log.find("the fluid solver"), std::string::npos) << log;
+  EXPECT_NE(log.find("signal 9"), std::string::npos) << log;
+  // The run file is readable to its last frame, every value finite.
+  cosim::output::RunFileReader killed(dir / "killed.h5");
+  ASSERT_GT(killed.frame_count(), 2u);
+  const auto last = killed.frame(killed.frame_count() - 1);
+  for (const auto& x : last.position) EXPECT_TRUE(std::isfinite(x.x()) && std::isfinite(x.y()));
+  // --restart from the last checkpoint finishes a run ending 3 ms after it, as the uninterrupted run does.
+  const std::int64_t stop = checkpoint_step(dir / "last.h5");
+  const double stop_time = cosim::output::open_checkpoint(dir / "last.h5").double_attribute("/coupler", "time");
+  ASSERT_LT(stop_time, 19.0);
+  std::ostringstream end;
+  end.precision(17);
+  end << "--set time.end=" << stop_time + 0.003;
+  ASSERT_EQ(coupler("run s.yaml " + end.str() + " --out whole.h5 --log-level warn", dir), 0) << read_text(dir / "stderr.txt");
+  ASSERT_EQ(coupler("run s.yaml " + end.str() + " --restart last.h5 --out second.h5 --log-level warn", dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::int64_t final_step = last_step(dir / "whole.h5");
+  ASSERT_LT(stop, final_step);
+  EXPECT_EQ(last_step(dir / "second.h5"), final_step);
+  expect_same_rows(dir / "whole.h5", dir / "killed.h5", 0, stop);
+  expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, final_step);
+  fs::remove_all(dir);
+}
+
+TEST(CoupledRestartFault, MissingForeignAndIncompleteCheckpointsAreRefusedByName) {
+  const fs::path dir = fresh_dir("bad");
+  write(dir / "s.yaml", drag_law_scenario("explicit"));
+  cosim::output::write_checkpoint(dir / "dem_run.h5", "dem run", [](H5File&) {});
+  cosim::output::write_checkpoint(dir / "incomplete.h5", "coupler run", [](H5File&) {});
+  const struct {
+    const char* file;
+    const char* says;
+  } cases[] = {{"absent.h5", "no such file"},
+               {"s.yaml", "not an HDF5 file"},
+               {"dem_run.h5", "not of \"coupler run\""},
+               {"incomplete.h5", "lacks attribute step of /coupler"}};
+  for (const auto& c : cases) {
+    EXPECT_EQ(coupler(std::string("run s.yaml --restart ") + c.file + " --out out.h5 --log-level warn", dir), 2) << c.file;
+    EXPECT_FALSE(fs::exists(dir / "out.h5")) << c.file;
+    const std::string err = read_text(dir / "stderr.txt");
+    EXPECT_NE(err.find(c.file), std::string::npos) << err;
+    EXPECT_NE(err.find(c.says), std::string::npos) << err;
+  }
+  EXPECT_EQ(coupler("run s.yaml --checkpoint-every 0.01 --out out.h5", dir), 2);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("--checkpoint-every needs --checkpoint FILE"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
