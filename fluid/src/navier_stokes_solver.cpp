@@ -2,8 +2,10 @@
 // semi-implicit Oseen step, on the assembly of system_assembly.cpp and UMFPACK (sparse_lu.cpp).
 #include "cosim/fluid/navier_stokes_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +37,47 @@ double norm_free(const std::vector<double>& r, const std::vector<char>& constrai
   return std::sqrt(s);
 }
 
+/// The speed that drives the flow at time t, m/s (docs/fluid.md, "Blow-up check"): the largest Dirichlet
+/// boundary speed (x carries the values at t), sqrt(|g| L) and sqrt(max|f|/ρ · L) at the vertices, L the
+/// diagonal of the mesh's bounding box: a fluid accelerated by a at most over the whole domain reaches
+/// sqrt(2 a L).
+double driving_speed(const TaylorHoodSpace& space, const Constraints& constraints, const NavierStokesProblem& problem,
+                     const std::vector<double>& x, double t) {
+  const auto n2 = static_cast<std::size_t>(space.p2_node_count());
+  double speed = 0;
+  for (int node : constraints.dirichlet_nodes) {
+    const auto i = static_cast<std::size_t>(node);
+    speed = std::max(speed, std::hypot(x[i], x[n2 + i]));
+  }
+  Eigen::Vector2d lo = space.p2_nodes()[0], hi = lo;
+  for (int k = 0; k < space.vertex_count(); ++k) {
+    lo = lo.cwiseMin(space.p2_nodes()[static_cast<std::size_t>(k)]);
+    hi = hi.cwiseMax(space.p2_nodes()[static_cast<std::size_t>(k)]);
+  }
+  const double length = (hi - lo).norm();
+  double acceleration = problem.gravity.norm();  // m/s²
+  if (problem.body_force) {
+    for (int k = 0; k < space.vertex_count(); ++k)
+      acceleration = std::max(acceleration, problem.body_force(space.p2_nodes()[static_cast<std::size_t>(k)], t).norm() / problem.density);
+  }
+  return std::max(speed, std::sqrt(acceleration * length));
+}
+
+double shortest_edge(const TaylorHoodSpace& space) {
+  double h = INFINITY;
+  for (const auto& tri : space.mesh().triangles)
+    for (int e = 0; e < 3; ++e)
+      h = std::min(h, (space.p2_nodes()[static_cast<std::size_t>(tri[e])] -
+                       space.p2_nodes()[static_cast<std::size_t>(tri[(e + 1) % 3])]).norm());
+  return h;
+}
+
+double max_nodal_speed(std::span<const Eigen::Vector2d> u) {
+  double s = 0;
+  for (const auto& v : u) s = std::max(s, v.norm());
+  return s;
+}
+
 }  // namespace
 
 struct NavierStokesSolver::Impl {
@@ -53,6 +96,8 @@ struct NavierStokesSolver::Impl {
   double t = 0;
   std::vector<double> last_residual;                  // full residual of the last solve (forces)
   std::vector<double> last_residual_true_stress;      // the same in the true-stress form (torques)
+  double largest_driving_speed = 0;                   // running max of driving_speed() over the steps, m/s
+  double initial_speed = 0;                           // max |u| of the last set_state / restore_history, m/s
 
   Impl(TaylorHoodSpace s, NavierStokesProblem p, SolverOptions o)
       : space(std::move(s)), problem(std::move(p)), options(o) {
@@ -85,6 +130,7 @@ struct NavierStokesSolver::Impl {
     input.solution = x;
     const int max_iterations = single_linear_solve ? 1 : options.max_newton_iterations;
     double r0 = -1;
+    bool final_residual_known = false;  // `residual` holds the residual at the final state (no pass needed)
     for (int it = 0;; ++it) {
       auto t0 = Clock::now();
       if (single_linear_solve && it == 1) {
@@ -93,22 +139,33 @@ struct NavierStokesSolver::Impl {
         break;
       }
       const bool may_solve = it < max_iterations;
-      // Residual (and, if another solve may follow, the Jacobian) at the current iterate. The single Oseen solve
-      // needs the Jacobian in any case: one pass gives both.
-      if (!single_linear_solve) {
+      // Newton, after a solve: the residual alone decides whether another solve (and Jacobian) is needed. Before
+      // the first solve the Jacobian pass below gives the residual too (Newton never stops at it = 0 unless
+      // R = 0), and so does the single Oseen solve.
+      if (!single_linear_solve && it > 0) {
         assemble_system(space, pattern, input, residual, nullptr);
         const double r = norm_free(residual, constraints.constrained);
         report.residual_norms.push_back(r);
-        if (r0 < 0) r0 = r;
         const bool converged = r <= options.absolute_tolerance || r <= options.relative_tolerance * r0;
-        if ((converged && it > 0) || (converged && r == 0) || !may_solve) {
+        if (converged || !may_solve) {
           report.converged = converged;
           report.seconds.assemble += seconds_since(t0);
+          final_residual_known = true;
           break;
         }
       }
       assemble_system(space, pattern, input, residual, &values);
-      if (single_linear_solve) report.residual_norms.push_back(norm_free(residual, constraints.constrained));
+      if (single_linear_solve || it == 0) {
+        const double r = norm_free(residual, constraints.constrained);
+        report.residual_norms.push_back(r);
+        if (r0 < 0) r0 = r;
+        if (!single_linear_solve && r == 0) {  // the initial guess solves the step exactly
+          report.converged = true;
+          report.seconds.assemble += seconds_since(t0);
+          final_residual_known = true;
+          break;
+        }
+      }
       report.seconds.assemble += seconds_since(t0);
       rhs.assign(residual.size(), 0.0);
       for (std::size_t i = 0; i < residual.size(); ++i) rhs[i] = constraints.constrained[i] ? 0.0 : -residual[i];
@@ -128,18 +185,62 @@ struct NavierStokesSolver::Impl {
       for (std::size_t i = 0; i < x.size(); ++i) x[i] += delta[i];
       ++report.newton_iterations;
     }
+    // The pressure shift changes the state (not the residual's sums over a closed hole, c ∮ n = 0, but its
+    // entries): the residual assembled before it is then not the final one.
+    if (constraints.pinned_pressure_dof >= 0) final_residual_known = false;
     shift_pressure_to_zero_mean();
-    // The residuals at the final state for the residual-based forces (the pressure shift leaves them unchanged
-    // on a closed hole: c ∮ n = 0): the solve's own form for the force, the true-stress form for the torque
-    // (surface_forces_internal.hpp explains why).
+    // The residuals at the final state for the residual-based forces: the solve's own form for the force, the
+    // true-stress form for the torque (surface_forces_internal.hpp explains why). Newton's converged residual
+    // pass is the first of them already.
     const auto t_forces = Clock::now();
-    assemble_system(space, pattern, input, last_residual, nullptr);
-    if (single_linear_solve) report.residual_norms.push_back(norm_free(last_residual, constraints.constrained));
+    if (final_residual_known) {
+      last_residual.swap(residual);
+    } else {
+      assemble_system(space, pattern, input, last_residual, nullptr);
+      if (single_linear_solve) report.residual_norms.push_back(norm_free(last_residual, constraints.constrained));
+    }
     input.coefficients.true_stress_residual = true;
     assemble_system(space, pattern, input, last_residual_true_stress, nullptr);
     report.seconds.assemble += seconds_since(t_forces);
     report.seconds.total = seconds_since(start);
     return report;
+  }
+
+  /// The blow-up check of a step to t_new (x holds the new state; `before_solve`: x holds the step's start, whose
+  /// non-finite values would reach the matrix): throws FlowBlowUp for a non-finite dof or a speed above
+  /// blow_up_speed_factor · U_ref.
+  void check_for_blow_up(double t_new, double dt, bool before_solve = false) {
+    const auto n2 = static_cast<std::size_t>(space.p2_node_count());
+    bool finite = true;
+    for (double v : x) finite = finite && std::isfinite(v);
+    for (const auto& u : u_n) finite = finite && u.allFinite();
+    if (before_solve && finite) return;
+    largest_driving_speed = std::max(largest_driving_speed, driving_speed(space, constraints, problem, x, t_new));
+    const double reference = largest_driving_speed > 0 ? largest_driving_speed : initial_speed;  // U_ref, m/s
+    const double limit = options.blow_up_speed_factor * reference;
+    std::size_t fastest = 0;
+    double max_speed = 0;
+    for (std::size_t i = 0; finite && i < n2; ++i) {
+      const double s = std::hypot(x[i], x[n2 + i]);
+      if (s > max_speed) max_speed = s, fastest = i;
+    }
+    if (finite && (options.blow_up_speed_factor <= 0 || max_speed <= limit)) return;
+    const double h = shortest_edge(space);
+    char what[512];
+    if (!finite) {
+      std::snprintf(what, sizeof what, "NavierStokesSolver::advance: flow blow-up at t = %.6g s (dt = %.3g s): non-finite "
+                    "velocity or pressure %s; try a smaller time step (dt <= h_min/U_ref = %.3g s, h_min = %.3g m, "
+                    "U_ref = %.3g m/s)", t_new, dt, before_solve ? "at the start of the step" : "after the solve",
+                    h / reference, h, reference);
+    } else {
+      const Eigen::Vector2d& at = space.p2_nodes()[fastest];
+      std::snprintf(what, sizeof what, "NavierStokesSolver::advance: flow blow-up at t = %.6g s (dt = %.3g s): |u| = %.3g m/s "
+                    "at (%.4g, %.4g) m exceeds %g x U_ref = %.3g m/s (U_ref: the largest boundary speed, sqrt(|g| L), "
+                    "sqrt(|f|/rho L)); convective CFL U_ref dt/h_min = %.3g: try dt <= h_min/U_ref = %.3g s",
+                    t_new, dt, max_speed, at.x(), at.y(), options.blow_up_speed_factor, limit, reference * dt / h,
+                    h / reference);
+    }
+    throw FlowBlowUp(what, t_new, finite ? max_speed : NAN, limit);
   }
 };
 
@@ -193,6 +294,7 @@ StepReport NavierStokesSolver::advance(double dt, const MeshVelocity* mesh_veloc
     m.x[static_cast<std::size_t>(n2 + i)] = extrapolated[static_cast<std::size_t>(i)].y();
   }
   const double t_new = m.t + dt;
+  m.check_for_blow_up(t_new, dt, /*before_solve=*/true);  // a non-finite start (set_state) would reach UMFPACK
   const bool semi_implicit = m.options.linearization == Linearization::SemiImplicit;
   AssemblyInput input;
   input.convecting = semi_implicit ? &extrapolated : nullptr;
@@ -207,6 +309,7 @@ StepReport NavierStokesSolver::advance(double dt, const MeshVelocity* mesh_veloc
                              std::to_string(t_new) + " (last residual " +
                              std::to_string(report.residual_norms.back()) + ")");
   }
+  m.check_for_blow_up(t_new, dt);
   m.u_nm1 = std::move(m.u_n);
   m.u_n = m.nodal_velocity();
   m.history_length = 2;
@@ -230,6 +333,7 @@ void NavierStokesSolver::set_state(const FlowState& state) {
   }
   for (int k = 0; k < m.space.vertex_count(); ++k) m.x[static_cast<std::size_t>(m.space.p_dof(k))] = state.pressure[static_cast<std::size_t>(k)];
   m.history_length = 0;
+  m.initial_speed = max_nodal_speed(state.velocity);
   m.last_residual.clear();
   m.last_residual_true_stress.clear();
 }
@@ -296,6 +400,7 @@ void NavierStokesSolver::restore_history(const SolverHistory& h) {
   m.t = h.time;
   m.last_residual = h.last_residual;
   m.last_residual_true_stress = h.last_residual_true_stress;
+  m.initial_speed = max_nodal_speed(m.nodal_velocity());
 }
 
 SurfaceForces NavierStokesSolver::surface_forces(int marker, const Eigen::Vector2d& about) const {
