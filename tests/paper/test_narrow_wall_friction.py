@@ -10,15 +10,20 @@ What must hold, and why:
   row. A leak of the side walls' tangential velocity into their normal force would break it.
 * **Ordering.** With the paper's wall friction μ = 0.3 every side-wall contact slides during the pulse (the wall
   surface moves at up to 0.78 m/s, the particles at a fraction of that) and is pulled up with μ·F_n: the side walls
-  shear the packing, and a dense packing dilates when sheared (Reynolds dilatancy), so its centre of mass ends
-  higher than after the same tap without that shear (the frictionless-wall run of the identity), and here higher
-  than where it started (the paper's "the centre of mass rises"). The one other motion in these runs is what is
-  left of the settling (the run continues the prepared packing, springs included: kinetic energy <= 3e-9 J/m); the
-  test asks for the rise to exceed ten times that drift, measured on the same run over the 10 ms before the pulse
-  and extrapolated linearly to the end.
+  shear the packing, and a dense packing dilates when sheared (Reynolds dilatancy). The reference is the same tap
+  of the floor only, with the same wall friction: by the identity, the side walls' dummy velocity is all that
+  differs between the two runs, and it acts only through that friction. So the all-walls run must end higher than
+  the floor-only run, and higher than where it started (the paper's "the centre of mass rises"). The one other
+  motion in these runs is what is left of the settling (the runs continue the prepared packing, springs included:
+  kinetic energy <= 3e-9 J/m before the pulse); the test asks for both margins to exceed ten times that drift,
+  measured on the all-walls run over the 10 ms before the pulse and extrapolated linearly to the end.
+  (The frictionless-wall runs are no reference for the ordering: dropping the wall friction of a packing settled
+  with it releases the walls' tangential springs at t = 0, and the packing is still sloshing, kinetic energy
+  ~1e-4 J/m, 0.8 s later; docs/reproduction.md.)
 
 One tap, pulse at 0.01 s, end 0.16 s: the scaled centre of mass of the narrow packing is within 2e-6 of its value
-at the next tap from 0.1 s after the pulse on (the hand run, docs/reproduction.md). Scaled to 1 at the pulse.
+at the next tap from 0.1 s after the pulse on, for both taps (the hand runs, docs/reproduction.md). Scaled to 1 at
+the pulse. The identity runs end at 0.02 s: it is exact at every row, and the side walls move only in the pulse.
 """
 import os
 import subprocess
@@ -32,11 +37,12 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = ROOT / "scenarios" / "paper" / "narrow-all-dry.yaml"
 PULSE, END = 0.01, 0.16   # s
+IDENTITY_END = 0.02       # s
 
 
-def run(exe, out: Path, *overrides) -> dict:
+def run(exe, out: Path, end: float, *overrides) -> dict:
     args = [exe, "run", str(SCENARIO), "--out", str(out), "--force", "--log-level", "warn",
-            "--set", f"time.end={END}", "--set", f"tapping.start={PULSE}",
+            "--set", f"time.end={end}", "--set", f"tapping.start={PULSE}",
             "--set", "output.window=[0.009,0.0105]", "--set", "output.interval=5e-3"]
     for o in overrides:
         args += ["--set", o]
@@ -61,9 +67,11 @@ class NarrowWallFriction(unittest.TestCase):
         scratch.mkdir(parents=True, exist_ok=True)
         d = Path(tempfile.mkdtemp(prefix="narrow-", dir=scratch))
         jobs = {
-            "walls": run(exe, d / "walls.h5"),
-            "smooth_all": run(exe, d / "smooth_all.h5", "material.wall_friction=0"),
-            "smooth_bottom": run(exe, d / "smooth_bottom.h5", "material.wall_friction=0", "tapping.walls=bottom"),
+            "walls": run(exe, d / "walls.h5", END),
+            "bottom": run(exe, d / "bottom.h5", END, "tapping.walls=bottom"),
+            "smooth_all": run(exe, d / "smooth_all.h5", IDENTITY_END, "material.wall_friction=0"),
+            "smooth_bottom": run(exe, d / "smooth_bottom.h5", IDENTITY_END, "material.wall_friction=0",
+                                 "tapping.walls=bottom"),
         }
         cls.com = {}
         for name, job in jobs.items():
@@ -80,14 +88,13 @@ class NarrowWallFriction(unittest.TestCase):
 
     def test_wall_friction_lifts_the_packing(self):
         t, y = self.com["walls"]
-        walls, smooth = y[-1], self.com["smooth_all"][1][-1]
+        walls, floor_only = y[-1], self.com["bottom"][1][-1]
         i0, i1 = 0, np.searchsorted(t, PULSE)   # the whole run before the pulse
-        creep = abs(y[i1] - y[i0]) / (t[i1] - t[i0]) * (END - PULSE)
-        print(f"\ncentre of mass after one tap: walls with friction {walls:.6f}, frictionless {smooth:.6f}; "
-              f"pre-pulse drift over the same time < {creep:.2e}")
-        self.assertGreater(walls, smooth)
-        self.assertGreater(walls - 1.0, 10.0 * creep)
-
+        drift = abs(y[i1] - y[i0]) / (t[i1] - t[i0]) * (END - PULSE)
+        print(f"\ncentre of mass after one tap: all walls {walls:.6f}, floor only {floor_only:.6f}; "
+              f"pre-pulse drift over the same time < {drift:.2e}")
+        self.assertGreater(walls - floor_only, 10.0 * drift)
+        self.assertGreater(walls - 1.0, 10.0 * drift)
 
 if __name__ == "__main__":
     unittest.main()
