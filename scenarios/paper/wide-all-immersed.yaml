@@ -1,11 +1,13 @@
 # Wide system, tapping of the whole boundary, immersed (paper Sec. 7.2, Fig. 10).
 #   build/bin/coupler run scenarios/paper/wide-all-immersed.yaml
-#   (not run in full yet: ~26,000 fluid steps; docs/reproduction.md has the first-pulse run and its command)
+#   (not run in full yet: 24,100 fluid steps; docs/reproduction.md has the first-pulse run and its command)
 # Amplitude 0.78 m/s: the dry wide bottom-tapped run then gives the paper's mean acceleration ratio (Sec. 6)
 # Γ̄ ≈ 17.3 in the lowest layer (calibration in docs/reproduction.md).
-# dt 1e-5 s (100 steps per pulse), the dt the packing was settled with: the run continues the settling run with its
-# tangential springs and history (kinetic energy <= 1.2e-8 J/m before the pulse). The first pulse at 0.01 s: the
-# shock-front estimators take the pre-pulse motion from the frames before it (docs/reproduction.md).
+# dt 1e-5 s (100 steps per pulse), the dt the packing was settled with: the run continues with its tangential
+# springs and overlap areas (not the predictor history: the density differs). Buoyancy acts on the cores only
+# (0.518 of the area), so at 6000 kg/m^3 the contacts carry 1.096x the dry load and the packing consolidates from
+# t = 0 (docs/reproduction.md). The first pulse at 0.01 s: the shock-front estimators take the pre-pulse motion
+# from the frames before it.
 time:      {end: 2.41, dt: 1.0e-5}     # 6 taps
 box:       {width: 0.06, height: 0.2}
 gravity:   [0.0, -9.81]
@@ -14,6 +16,7 @@ tapping:   {walls: all, amplitude: 0.78, duration: 1.0e-3, period: 0.4, shape: h
 particles: {from: ../prepared/wide.h5}
 output:    {file: wide-all-immersed.h5, interval: 1.0e-3, window: [0.008, 0.05], xdmf: false}
 fluid:     {density: 1000, viscosity: 1.0, core_ratio: 0.72, mesh_size: 2.0e-3, top: open}
+# fluid.wall_velocity: its default, tangential (the fluid takes only the walls' tangential dummy velocity)
 coupling:  {every: 10, forces: hold, timeout: 600}
 # every 10 (fluid step 1e-4 s, 10 per pulse) with held loads: stable through a pulse; extrapolated loads blew up
 # (docs/reproduction.md). timeout: on a loaded machine the first fluid step (mesh, factorization) takes minutes.
