@@ -80,6 +80,11 @@ class PoreFlowServer final : public wire::SolverBackend {
       velocities[i] = request.states[i].velocity;
       angular[i] = request.states[i].angular_velocity;
     }
+    // One fluid step of dt per request: `substeps` is the DEM's (its k steps between two fluid solves). A larger
+    // value would also advance the step numbering by it (solver_server.cpp), so it is refused, not ignored.
+    if (request.substeps != 1)
+      throw wire::InvalidRequest("StepRequest of " + std::to_string(request.substeps) +
+                                 " substeps: the fluid takes one step of dt per request (substeps 1)");
     if (request.repeat) {
       if (!start_state_ || request.step != last_step_)
         throw wire::InvalidRequest("StepRequest repeats step " + std::to_string(request.step) +

@@ -248,6 +248,9 @@ TEST(SolverRejection, FluidServeRejectsEveryBadMessageUnappliedAndGivesTheSameNe
     auto bad_dt = fluid_step(1);
     bad_dt.dt = -1e-3;
     expect_rejected(fluid, wire::encode(bad_dt), {"StepRequest", "dt"}, "negative dt");
+    auto many = fluid_step(1);
+    many.substeps = 4000000000u;  // the fluid takes one step per request; the step count must not jump
+    expect_rejected(fluid, wire::encode(many), {"StepRequest of 4000000000 substeps"}, "substeps");
     expect_rejected(fluid, wire::encode(fluid_setup()), {"Setup", "a second Setup"}, "second Setup");
     expect_rejected(fluid, wire::encode(fluid_step(2)), {"for step 2, expected step 1"}, "wrong step");
   });
