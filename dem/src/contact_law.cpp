@@ -6,11 +6,28 @@
 
 namespace cosim::dem {
 
+namespace {
+
+// The geometry from the first-outline normal sum (see particle_contact_geometry in the header).
+ContactGeometry from_normal_sum(double area, const Vec2& centroid, const Vec2& sum, const Vec2& first_to_second) {
+  ContactGeometry g;
+  g.area = area;
+  g.point = centroid;
+  const double length = sum.norm();
+  // No edge of the first outline inside the second, or all of them (one polygon inside the other): no chord.
+  if (length > 1e-9 * std::sqrt(area)) {
+    g.chord_length = length;
+    g.normal = sum / length;
+  } else {
+    g.normal = first_to_second.normalized();
+  }
+  return g;
+}
+
+}  // namespace
+
 ContactGeometry particle_contact_geometry(const geometry::Overlap& overlap, const Vec2& first_to_second) {
   assert(!overlap.empty());
-  ContactGeometry g;
-  g.area = overlap.area;
-  g.point = overlap.centroid;
   // Σ of the outward edge normals (scaled by edge length) of the overlap along the first outline. The part of
   // the first outline inside the second runs from one crossing to the other, so with two crossings p, q this
   // sum is exactly perp(q − p) oriented away from the first body: the chord normal times the chord length.
@@ -23,33 +40,16 @@ ContactGeometry particle_contact_geometry(const geometry::Overlap& overlap, cons
     const Vec2 d = overlap.polygon[k + 1 < n ? k + 1 : 0] - overlap.polygon[k];
     sum += Vec2(d.y(), -d.x());
   }
-  const double length = sum.norm();
-  // No edge of the first outline inside the second, or all of them (one polygon inside the other): no chord.
-  if (length > 1e-9 * std::sqrt(overlap.area)) {
-    g.chord_length = length;
-    g.normal = sum / length;
-  } else {
-    g.normal = first_to_second.normalized();
-  }
-  return g;
+  return from_normal_sum(overlap.area, overlap.centroid, sum, first_to_second);
 }
 
-double characteristic_length(double l1, double l2, CharacteristicLength kind) {
-  switch (kind) {
-    case CharacteristicLength::series: return l1 + l2;
-    case CharacteristicLength::reference: return 4.0 * l1 * l2 / (l1 + l2);
-    case CharacteristicLength::printed: return l1 * l2 / (l1 + l2);
-  }
-  return l1 + l2;
+ContactGeometry particle_contact_geometry(const geometry::OverlapMeasures& overlap, const Vec2& first_to_second) {
+  assert(!overlap.empty());
+  return from_normal_sum(overlap.area, overlap.centroid, overlap.first_outline_normal, first_to_second);
 }
 
 double wall_characteristic_length(double l1, CharacteristicLength kind) {
   return 0.5 * characteristic_length(l1, l1, kind);
-}
-
-double effective_tangential_mass(double m1, double m2, double inertia1, double inertia2, double l1, double l2) {
-  // Eq. (4); a wall passes m = I = +inf, whose terms vanish.
-  return 1.0 / (1.0 / m1 + 1.0 / m2 + l1 * l1 / inertia1 + l2 * l2 / inertia2);
 }
 
 ContactLawResult contact_law(const ContactLawInput& in, const Material& material) {

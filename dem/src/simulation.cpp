@@ -47,6 +47,7 @@ Simulation::Simulation(std::vector<Particle> particles, Parameters params)
   dt_ = params_.dt ? *params_.dt : stable_time_step(particles_, params_.material, params_.dt_safety);
   if (!(dt_ > 0.0) || !std::isfinite(dt_)) throw std::invalid_argument("DEM: dt must be > 0");
   velocity_limit_ = std::sqrt(params_.material.young / params_.material.density);
+  for (std::size_t w = 0; w < kWallCount; ++w) wall_planes_[w] = wall_plane(static_cast<Wall>(w), params_.box);
 
   state_.resize(n);
   radius_.resize(n);
@@ -64,6 +65,9 @@ Simulation::Simulation(std::vector<Particle> particles, Parameters params)
     offset_.push_back(offset_.back() + static_cast<std::int32_t>(p.body.size()));
   }
   world_.resize(static_cast<std::size_t>(offset_.back()));
+  world_edges_.resize(world_.size());
+  edge_tolerances_.resize(world_.size());
+  vertex_mean_.resize(n);
   box_lo_.resize(n);
   box_hi_.resize(n);
   position_.resize(n);
@@ -108,26 +112,32 @@ void Simulation::set_external_loads(std::span<const Vec2> forces, std::span<cons
   std::copy(torques.begin(), torques.end(), external_torque_.begin());
 }
 
-std::span<const Vec2> Simulation::outline(std::int32_t i) const {
-  return {world_.data() + offset_[i], static_cast<std::size_t>(offset_[i + 1] - offset_[i])};
-}
-
 void Simulation::update_world_outlines() {
   const std::size_t n = particles_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const double c = std::cos(angle_[i]), s = std::sin(angle_[i]);
     const Vec2 x = position_[i];
-    Vec2* out = world_.data() + offset_[i];
-    Vec2 lo = Vec2::Constant(kInfinity), hi = Vec2::Constant(-kInfinity);
+    const std::size_t begin = static_cast<std::size_t>(offset_[i]);
+    Vec2* out = world_.data() + begin;
     for (const Vec2& v : particles_[i].body) {
       *out = Vec2(x.x() + c * v.x() - s * v.y(), x.y() + s * v.x() + c * v.y());
-      lo = lo.cwiseMin(*out);
-      hi = hi.cwiseMax(*out);
       ++out;
     }
-    box_lo_[i] = lo;
-    box_hi_[i] = hi;
+    const std::size_t size = particles_[i].body.size();
+    const geometry::PreparedPolygon prepared =
+        geometry::prepare_polygon({world_.data() + begin, size}, {world_edges_.data() + begin, size},
+                                  {edge_tolerances_.data() + begin, size});
+    box_lo_[i] = prepared.lo;
+    box_hi_[i] = prepared.hi;
+    vertex_mean_[i] = prepared.vertex_mean;
   }
+}
+
+geometry::PreparedPolygon Simulation::prepared_outline(std::int32_t i) const {
+  const auto begin = static_cast<std::size_t>(offset_[i]);
+  const auto size = static_cast<std::size_t>(offset_[i + 1] - offset_[i]);
+  return {{world_.data() + begin, size}, {world_edges_.data() + begin, size}, {edge_tolerances_.data() + begin, size},
+          box_lo_[i], box_hi_[i], vertex_mean_[i]};
 }
 
 const Simulation::ContactHistory* Simulation::previous(std::uint64_t key) {
@@ -167,7 +177,9 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     const double reach = ri + radius_[j];
     if (d.squaredNorm() >= reach * reach) return;
     if ((box_lo_[i].array() > box_hi_[j].array()).any() || (box_lo_[j].array() > box_hi_[i].array()).any()) return;
-    const geometry::Overlap overlap = geometry::overlap_of(outline(i), outline(j));
+    const geometry::OverlapMeasures overlap =
+        geometry::overlap_measures(prepared_outline(i), prepared_outline(j), {xi, velocity_[i], angular_velocity_[i]},
+                                   {position_[j], velocity_[j], angular_velocity_[j]});
     if (overlap.empty()) return;
     if (overlap.area > kMaxOverlapFraction * std::min(area_[i], area_[j]))
       throw BlowUpError(describe(step_count_ + 1, time_ + dt_, j, "overlap with particle " + std::to_string(i) +
@@ -186,8 +198,7 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     ContactLawInput in;
     in.area = g.area;
     in.area_rate = mat.area_rate == AreaRate::analytic
-                       ? geometry::overlap_area_rate(overlap, {xi, velocity_[i], angular_velocity_[i]},
-                                                     {position_[j], velocity_[j], angular_velocity_[j]})
+                       ? overlap.area_rate
                        : (g.area - previous_area) * inverse_dt;  // backward difference of the stored overlap
     in.length = characteristic_length(l1, l2, mat.characteristic_length);
     in.reduced_mass = pi.mass * pj.mass / (pi.mass + pj.mass);
@@ -215,19 +226,20 @@ void Simulation::add_wall_contacts(std::int32_t i, const WallVelocities& walls, 
   for (std::size_t w = 0; w < kWallCount; ++w) {
     const Wall wall = static_cast<Wall>(w);
     if (wall == Wall::lid && !params_.box.lid) continue;
-    const WallPlane plane = wall_plane(wall, params_.box);
+    const WallPlane& plane = wall_planes_[w];
     if ((x - plane.point).dot(plane.normal) >= radius_[i]) continue;
-    const geometry::Overlap overlap = geometry::half_plane_overlap(outline(i), plane.point, plane.normal);
+    const Vec2 v_surface = walls[wall];
+    const geometry::OverlapMeasures overlap = geometry::half_plane_overlap_measures(
+        outline(i), plane.point, plane.normal, {x, velocity_[i], angular_velocity_[i]}, {plane.point, v_surface, 0.0});
     if (overlap.empty()) continue;
     if (overlap.area > kMaxOverlapFraction * area_[i])
       throw BlowUpError(describe(step_count_ + 1, time_ + dt_, i, "overlap with a wall exceeds a quarter of the particle area", dt_, suggested_dt()),
                         step_count_ + 1, i, suggested_dt());
     const Vec2 normal = plane.normal;  // wall (first) → particle (second)
     const Vec2 tangent = geometry::perp(normal);
-    const double chord = overlap.crossings.size() == 2 ? (overlap.crossings[1] - overlap.crossings[0]).norm() : 0.0;
+    const double chord = overlap.crossing_count == 2 ? (overlap.crossings[1] - overlap.crossings[0]).norm() : 0.0;
     const Vec2 arm = overlap.centroid - x;
     const double l1 = arm.norm();
-    const Vec2 v_surface = walls[wall];
     const Vec2 v = velocity_[i] + angular_velocity_[i] * geometry::perp(arm);
     const std::uint64_t key = pair_key(i, n + static_cast<std::int32_t>(w));
     const ContactHistory* before = previous(key);
@@ -239,8 +251,7 @@ void Simulation::add_wall_contacts(std::int32_t i, const WallVelocities& walls, 
     // enters eq. (2). The backward difference sees no wall motion, so it gets the dummy sweep rate along the
     // crossing chord added.
     in.area_rate = mat.area_rate == AreaRate::analytic
-                       ? geometry::overlap_area_rate(overlap, {x, velocity_[i], angular_velocity_[i]},
-                                                     {plane.point, v_surface, 0.0})
+                       ? overlap.area_rate
                        : (initial ? 0.0 : (overlap.area - previous_area) / dt_) + v_surface.dot(normal) * chord;
     in.length = wall_characteristic_length(l1, mat.characteristic_length);
     in.reduced_mass = p.mass;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -243,6 +245,93 @@ TEST(ConvexIntersection, SkippedPassesMatchClippingByEveryEdge) {
     if (o.area > 1e-6) EXPECT_NEAR((o.centroid - centroid(reference)).norm(), 0.0, 1e-12) << "trial " << trial;
   }
   EXPECT_GT(overlapping, 500);  // the placement makes most pairs overlap, shallow to deep
+}
+
+}  // namespace
+}  // namespace cosim::geometry
+
+namespace cosim::geometry {
+namespace {
+
+// The hot-path measures promise the same bits as the general Overlap followed by overlap_area_rate (the DEM's
+// results must not depend on which form it uses): exact equality, over random shallow-to-deep contacts of
+// Sec. 5.1-like shapes, for the span form, the prepared form and the half-plane form.
+TEST(OverlapMeasures, BitIdenticalToOverlapAndAreaRate) {
+  std::uint64_t seed = 987654321;
+  const auto uniform = [&seed] {  // 64-bit LCG (Knuth's MMIX constants), value in [0, 1)
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) * 0x1.0p-53;
+  };
+  const auto shape = [&](const Vec2& centre) {
+    const int corners = 5 + static_cast<int>(uniform() * 5);
+    const double phase = 2 * std::numbers::pi * uniform();
+    Polygon p;
+    for (int k = 0; k < corners; ++k) {
+      const double phi = phase + 2 * std::numbers::pi * k / corners;
+      p.push_back(centre + Vec2(1.2e-3 * std::cos(phi), 1e-3 * std::sin(phi)));
+    }
+    return p;
+  };
+  int overlapping = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Vec2 ca(0.03 * uniform(), 0.1 * uniform());
+    const double direction = 2 * std::numbers::pi * uniform(), distance = 1.7e-3 + 0.6e-3 * uniform();
+    const Vec2 cb = ca + distance * Vec2(std::cos(direction), std::sin(direction));
+    const Polygon a = shape(ca), b = shape(cb);
+    const RigidMotion first{ca, {0.2 * uniform() - 0.1, 0.2 * uniform() - 0.1}, 30 * uniform() - 15};
+    const RigidMotion second{cb, {0.2 * uniform() - 0.1, 0.2 * uniform() - 0.1}, 30 * uniform() - 15};
+    const Overlap o = overlap_of(a, b);
+    std::array<Vec2, kMaxVertices> edges_a, edges_b;
+    std::array<double, kMaxVertices> tolerances_a, tolerances_b;
+    const OverlapMeasures span_form = overlap_measures(a, b, first, second);
+    const OverlapMeasures prepared_form = overlap_measures(prepare_polygon(a, edges_a, tolerances_a),
+                                                           prepare_polygon(b, edges_b, tolerances_b), first, second);
+    for (const OverlapMeasures& m : {span_form, prepared_form}) {
+      ASSERT_EQ(m.empty(), o.empty()) << "trial " << trial;
+      if (o.empty()) continue;
+      EXPECT_EQ(m.area, o.area) << "trial " << trial;
+      EXPECT_EQ(m.centroid, o.centroid) << "trial " << trial;
+      EXPECT_EQ(m.area_rate, overlap_area_rate(o, first, second)) << "trial " << trial;
+      Vec2 normal = Vec2::Zero();  // the first-outline normal sum, as its doc defines it
+      for (std::size_t k = 0; k < o.polygon.size(); ++k)
+        if (!o.edge_on_second[k]) {
+          const Vec2 d = o.polygon[(k + 1) % o.polygon.size()] - o.polygon[k];
+          normal += Vec2(d.y(), -d.x());
+        }
+      EXPECT_EQ(m.first_outline_normal, normal) << "trial " << trial;
+      ASSERT_EQ(m.crossing_count, o.crossings.size()) << "trial " << trial;
+      for (std::size_t k = 0; k < std::min<std::size_t>(2, o.crossings.size()); ++k)
+        EXPECT_EQ(m.crossings[k], o.crossings[k]) << "trial " << trial;
+    }
+    if (!o.empty()) ++overlapping;
+    // The same polygon against a wall through b's first edge (the wall moving with `second`).
+    const Vec2 edge = b[1] - b[0];
+    const Vec2 wall_normal(-edge.y(), edge.x());  // points into b: a's far side is the wall solid's outside
+    const Overlap w = half_plane_overlap(a, b[0], -wall_normal);
+    const OverlapMeasures wm = half_plane_overlap_measures(a, b[0], -wall_normal, first, second);
+    ASSERT_EQ(wm.empty(), w.empty()) << "trial " << trial;
+    if (w.empty()) continue;
+    EXPECT_EQ(wm.area, w.area) << "trial " << trial;
+    EXPECT_EQ(wm.centroid, w.centroid) << "trial " << trial;
+    EXPECT_EQ(wm.area_rate, overlap_area_rate(w, first, second)) << "trial " << trial;
+    ASSERT_EQ(wm.crossing_count, w.crossings.size()) << "trial " << trial;
+  }
+  EXPECT_GT(overlapping, 300);  // most placements overlap (centre distance 1.7–2.3 mm, radii 1–1.2 mm)
+}
+
+TEST(PreparedPolygon, EdgesBoxMeanAndBufferSizeCheck) {
+  const Polygon sq = rectangle(1, 2, 3, 5);
+  std::array<Vec2, 4> edges;
+  std::array<double, 4> tolerances;
+  const PreparedPolygon p = prepare_polygon(sq, edges, tolerances);
+  EXPECT_EQ(p.edges[0], Vec2(2, 0));
+  EXPECT_EQ(p.edges[3], Vec2(0, -3));  // cyclic: the last vertex back to the first
+  EXPECT_EQ(p.lo, Vec2(1, 2));
+  EXPECT_EQ(p.hi, Vec2(3, 5));
+  EXPECT_EQ(p.vertex_mean, Vec2(2, 3.5));
+  for (double t : p.edge_tolerances) EXPECT_GT(t, 0.0);
+  std::array<Vec2, 3> short_edges;
+  EXPECT_THROW(prepare_polygon(sq, short_edges, tolerances), std::length_error);
 }
 
 }  // namespace

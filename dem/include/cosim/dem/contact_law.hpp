@@ -30,15 +30,27 @@ struct ContactGeometry {
 /// more than two crossings). When one polygon lies inside the other the sum vanishes and the normal falls back to
 /// the direction from the first centroid to the second (`first_to_second`). Precondition: !overlap.empty().
 ContactGeometry particle_contact_geometry(const geometry::Overlap& overlap, const Vec2& first_to_second);
+/// The same from an overlap's measures (the hot path; bit-identical to the Overlap form).
+ContactGeometry particle_contact_geometry(const geometry::OverlapMeasures& overlap, const Vec2& first_to_second);
 
 /// l of eqs. (1)–(2) from l1, l2 (m).
-double characteristic_length(double l1, double l2, CharacteristicLength kind);
+inline double characteristic_length(double l1, double l2, CharacteristicLength kind) {
+  switch (kind) {
+    case CharacteristicLength::series: return l1 + l2;
+    case CharacteristicLength::reference: return 4.0 * l1 * l2 / (l1 + l2);
+    case CharacteristicLength::printed: return l1 * l2 / (l1 + l2);
+  }
+  return l1 + l2;
+}
 /// l for a particle against a rigid wall at distance l1 from the centroid to the force point: a mirror-image
 /// particle behind the wall doubles the overlap, so l_wall = l(l1, l1) / 2 (= l1 for series and reference).
 double wall_characteristic_length(double l1, CharacteristicLength kind);
 
-/// Eq. (4): the effective tangential mass, 1/(1/m1 + 1/m2 + l1²/I1 + l2²/I2) (a wall: 1/m2 = l2²/I2 = 0).
-double effective_tangential_mass(double m1, double m2, double inertia1, double inertia2, double l1, double l2);
+/// Eq. (4): the effective tangential mass, 1/(1/m1 + 1/m2 + l1²/I1 + l2²/I2) (a wall passes m = I = +inf, whose
+/// terms vanish).
+inline double effective_tangential_mass(double m1, double m2, double inertia1, double inertia2, double l1, double l2) {
+  return 1.0 / (1.0 / m1 + 1.0 / m2 + l1 * l1 / inertia1 + l2 * l2 / inertia2);
+}
 
 struct ContactLawInput {
   double area = 0.0;          ///< A, m²

@@ -14,6 +14,7 @@
 #include "cosim/dem/particle.hpp"
 #include "cosim/dem/walls.hpp"
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -109,7 +110,11 @@ class Simulation {
   void check_state() const;
   /// After a blow-up: min(dt/4, the stable-step bound with safety 0.05).
   double suggested_dt() const;
-  std::span<const Vec2> outline(std::int32_t i) const;
+  /// The world outline of particle i with its edges, tolerances, box and vertex mean (update_world_outlines).
+  geometry::PreparedPolygon prepared_outline(std::int32_t i) const;
+  std::span<const Vec2> outline(std::int32_t i) const {
+    return {world_.data() + offset_[i], static_cast<std::size_t>(offset_[i + 1] - offset_[i])};
+  }
 
   Parameters params_;
   double dt_ = 0.0;
@@ -123,13 +128,17 @@ class Simulation {
   std::vector<double> area_;            ///< particle area, m²
   double max_radius_ = 0.0;
   double velocity_limit_ = 0.0;         ///< sqrt(Y/ρ), m/s
+  std::array<WallPlane, kWallCount> wall_planes_{};  ///< the box walls (fixed: only their dummy velocity changes)
 
   // Per-step work arrays (predicted state).
   std::vector<Vec2> position_, velocity_;
   std::vector<double> angle_, angular_velocity_;
   std::vector<Vec2> world_;             ///< world outlines, particle i owns [offset_[i], offset_[i+1])
   std::vector<std::int32_t> offset_;
+  std::vector<Vec2> world_edges_;       ///< edge vectors of the world outlines (same offsets)
+  std::vector<double> edge_tolerances_; ///< the clipper's round-off band on each edge line (same offsets)
   std::vector<Vec2> box_lo_, box_hi_;   ///< axis-aligned bounding boxes of the world outlines
+  std::vector<Vec2> vertex_mean_;       ///< vertex means of the world outlines
   std::vector<Vec2> force_;
   std::vector<double> torque_;
   std::vector<Vec2> external_force_;

@@ -9,6 +9,8 @@
 
 #include <boost/container/static_vector.hpp>
 
+#include <array>
+
 namespace cosim::geometry {
 
 /// Largest vertex count of a polygon passed to the allocation-free kernels (`overlap_of`,
@@ -53,11 +55,51 @@ struct RigidMotion {
 /// with the body whose outline it lies on (the velocity is linear along an edge, so the midpoint rule is exact).
 double overlap_area_rate(const Overlap& overlap, const RigidMotion& first, const RigidMotion& second);
 
+/// What the DEM contact law needs from an overlap (eqs. (1)–(2), Fig. 2), computed in one pass over the overlap
+/// polygon without storing it: the hot-path form of `Overlap` + `overlap_area_rate`. Each sum is taken in the
+/// same order and with the same arithmetic as there, so the values are bit-identical to theirs.
+struct OverlapMeasures {
+  double area = 0.0;                      ///< m² (per 1 m depth); 0 when disjoint or only touching
+  Vec2 centroid = Vec2::Zero();           ///< the force point of eq. (1)
+  /// Σ of the overlap's outward edge normals, each scaled by its edge length, over the edges on the first outline
+  /// (m): with two crossings p, q this is perp(q − p), the chord normal pointing away from the first body.
+  Vec2 first_outline_normal = Vec2::Zero();
+  double area_rate = 0.0;                 ///< dA/dt, m²/s, as overlap_area_rate with the two motions given
+  std::size_t crossing_count = 0;         ///< as Overlap::crossings.size()
+  std::array<Vec2, 2> crossings{};        ///< the first two crossings in the overlap's CCW order (if that many)
+  bool empty() const { return !(area > 0.0); }
+};
+
+/// A convex CCW polygon with what the overlap kernel derives from it before clipping. A polygon tested against
+/// several others (a DEM particle against its neighbours) is prepared once (per step) instead of once per pair.
+/// The spans point into the caller's storage.
+struct PreparedPolygon {
+  std::span<const Vec2> vertices;
+  std::span<const Vec2> edges;             ///< edges[k] = vertices[k + 1] − vertices[k] (cyclic), m
+  std::span<const double> edge_tolerances; ///< the clipper's round-off band of the side test on each edge's line
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  ///< bounding box, m
+  Vec2 vertex_mean = Vec2::Zero();         ///< (Σ vertices)/n, m (picks the first clipping edge)
+};
+/// Fills `edges` and `edge_tolerances` (at least vertices.size() long each; std::length_error otherwise) and
+/// returns the view of `vertices` on them.
+PreparedPolygon prepare_polygon(std::span<const Vec2> vertices, std::span<Vec2> edges, std::span<double> edge_tolerances);
+
 /// Overlap of two convex CCW polygons, each with at most kMaxVertices vertices. No heap allocation.
 Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b);
 /// Overlap of a convex CCW polygon (≤ kMaxVertices vertices) with the half plane
 /// {x : (x − point_on_line)·outward_normal ≤ 0} (a wall: outward_normal points out of the wall solid).
 /// The crossings are the two points where the outline crosses the line. No heap allocation.
 Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal);
+
+/// overlap_of(a, b) reduced to its measures, with dA/dt for a moving with `first` and b with `second`.
+OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> b, const RigidMotion& first,
+                                 const RigidMotion& second);
+/// The same on prepared polygons (the DEM hot path). Bit-identical to the span form.
+OverlapMeasures overlap_measures(const PreparedPolygon& a, const PreparedPolygon& b, const RigidMotion& first,
+                                 const RigidMotion& second);
+/// half_plane_overlap reduced to its measures; the half plane (a wall) is the second body and moves with `second`.
+OverlapMeasures half_plane_overlap_measures(std::span<const Vec2> polygon, const Vec2& point_on_line,
+                                            const Vec2& outward_normal, const RigidMotion& first,
+                                            const RigidMotion& second);
 
 }  // namespace cosim::geometry
