@@ -86,6 +86,8 @@ void write_state(output::H5File& file, std::string_view group, const PoreFlowSta
   file.set_attribute(g, "dt_previous", s.dt_previous);
   file.set_attribute(g, "remesh_count", s.remesh_count);
   file.set_attribute(g, "mesh_version", s.mesh_version);
+  file.set_attribute(g, "factorization_stale", s.solver.factorization_stale ? 1 : 0);
+  file.set_attribute(g, "factored_time_coefficient", s.solver.factored_time_coefficient);
   const Mesh& m = s.generated_mesh;
   file.write_dataset(join(g, "generated_nodes"), flatten(m.nodes), {m.nodes.size(), 2});
   std::vector<std::int64_t> triangles, boundary;
@@ -108,6 +110,7 @@ void write_state(output::H5File& file, std::string_view group, const PoreFlowSta
   file.write_dataset(join(g, "last_residual"), s.solver.last_residual, {s.solver.last_residual.size()});
   file.write_dataset(join(g, "last_residual_true_stress"), s.solver.last_residual_true_stress,
                      {s.solver.last_residual_true_stress.size()});
+  file.write_dataset(join(g, "factored_values"), s.solver.factored_values, {s.solver.factored_values.size()});
 }
 
 PoreFlowState read_state(const output::H5File& file, std::string_view group) {
@@ -119,6 +122,8 @@ PoreFlowState read_state(const output::H5File& file, std::string_view group) {
   s.dt_previous = r.number("dt_previous");
   s.remesh_count = static_cast<int>(r.integer("remesh_count"));
   s.mesh_version = static_cast<int>(r.integer("mesh_version"));
+  s.solver.factorization_stale = r.integer("factorization_stale") != 0;
+  s.solver.factored_time_coefficient = r.number("factored_time_coefficient");
   s.generated_mesh.nodes = r.vectors("generated_nodes");
   const auto node_count = static_cast<std::int64_t>(s.generated_mesh.nodes.size());
   auto node = [&](std::int64_t k, const char* what) {
@@ -148,6 +153,7 @@ PoreFlowState read_state(const output::H5File& file, std::string_view group) {
   s.solver.u_nm1 = r.vectors("u_nm1");
   s.solver.last_residual = r.doubles("last_residual", 0);
   s.solver.last_residual_true_stress = r.doubles("last_residual_true_stress", 0);
+  s.solver.factored_values = r.doubles("factored_values", 0);
   return s;
 }
 

@@ -375,7 +375,20 @@ FlowState NavierStokesSolver::state() const {
 
 SolverHistory NavierStokesSolver::history() const {
   const Impl& m = *impl_;
-  return {m.x, m.u_n, m.u_nm1, m.history_length, m.dt_prev, m.t, m.last_residual, m.last_residual_true_stress};
+  SolverHistory h;
+  h.solution = m.x;
+  h.u_n = m.u_n;
+  h.u_nm1 = m.u_nm1;
+  h.steps = m.history_length;
+  h.dt_previous = m.dt_prev;
+  h.time = m.t;
+  h.last_residual = m.last_residual;
+  h.last_residual_true_stress = m.last_residual_true_stress;
+  auto reuse = m.linear_solver->reuse_state();
+  h.factored_values = std::move(reuse.factored_values);
+  h.factorization_stale = reuse.stale;
+  h.factored_time_coefficient = m.factored_time_coefficient;
+  return h;
 }
 
 void NavierStokesSolver::restore_history(const SolverHistory& h) {
@@ -392,6 +405,9 @@ void NavierStokesSolver::restore_history(const SolverHistory& h) {
   expect(h.steps < 2 || h.dt_previous > 0, "previous step " + std::to_string(h.dt_previous) + " s (> 0 with a BDF2 history)");
   expect(h.last_residual.empty() || h.last_residual.size() == dofs, "last residual size");
   expect(h.last_residual_true_stress.size() == h.last_residual.size(), "true-stress residual size");
+  // The factorization last: it may throw (size) before anything changed, and it is the costly part.
+  m.linear_solver->restore_reuse_state({h.factored_values, h.factorization_stale});
+  m.factored_time_coefficient = h.factored_time_coefficient;
   m.x = h.solution;
   m.u_n = h.u_n;
   m.u_nm1 = h.u_nm1;

@@ -38,7 +38,10 @@ bool bitwise_equal(const PoreFlowState& a, const PoreFlowState& b) {
   const bool solver = same_bits(u.solution, v.solution) && same_bits(u.u_n, v.u_n) && same_bits(u.u_nm1, v.u_nm1) &&
                       u.steps == v.steps && same_bits(u.dt_previous, v.dt_previous) && same_bits(u.time, v.time) &&
                       same_bits(u.last_residual, v.last_residual) &&
-                      same_bits(u.last_residual_true_stress, v.last_residual_true_stress);
+                      same_bits(u.last_residual_true_stress, v.last_residual_true_stress) &&
+                      same_bits(u.factored_values, v.factored_values) &&
+                      u.factorization_stale == v.factorization_stale &&
+                      same_bits(u.factored_time_coefficient, v.factored_time_coefficient);
   return solver && bitwise_equal(a.generated_mesh, b.generated_mesh) && same_bits(a.generated_poses, b.generated_poses) &&
          same_bits(a.p2_nodes, b.p2_nodes) && same_bits(a.poses, b.poses) && same_bits(a.boundary.walls, b.boundary.walls) &&
          same_bits(a.boundary.core_velocities, b.boundary.core_velocities) &&

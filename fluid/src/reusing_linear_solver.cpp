@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/SparseCore>
 #include <unsupported/Eigen/IterativeSolvers>
@@ -37,6 +40,28 @@ class FactorizationPreconditioner {
 };
 
 }  // namespace
+
+ReusingLinearSolver::ReuseState ReusingLinearSolver::reuse_state() const {
+  if (!reuse_.enabled || stale_ || !lu_.has_numeric()) return {{}, true};  // the next solve factors anyway
+  return {lu_.factored_values(), false};
+}
+
+void ReusingLinearSolver::restore_reuse_state(const ReuseState& state) {
+  if (state.stale) {
+    stale_ = true;  // the next solve factors: the factorization held now is never used
+    return;
+  }
+  const std::size_t nnz = lu_.row_index().size();
+  if (state.factored_values.size() != nnz)
+    throw std::invalid_argument("ReusingLinearSolver::restore_reuse_state: " +
+                                std::to_string(state.factored_values.size()) + " factored values, the pattern has " +
+                                std::to_string(nnz));
+  const auto& held = lu_.factored_values();
+  const bool same = lu_.has_numeric() && held.size() == nnz &&
+                    std::memcmp(held.data(), state.factored_values.data(), nnz * sizeof(double)) == 0;
+  if (!same) lu_.factor(state.factored_values);  // the same values and pattern give the same factors (same BLAS)
+  stale_ = false;
+}
 
 ReusingLinearSolver::ReusingLinearSolver(int size, std::vector<std::int64_t> col_start,
                                          std::vector<std::int64_t> row_index, FactorizationReuse reuse)

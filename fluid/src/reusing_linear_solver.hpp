@@ -41,6 +41,18 @@ class ReusingLinearSolver {
   /// The next solve factors afresh (e.g. after a change of time step: the mass term a0/Δt dominates A).
   void invalidate() { stale_ = true; }
 
+  /// What the next solves depend on besides their arguments (for snapshots and checkpoints): the values the
+  /// factorization was made from (empty if stale: the next solve factors afresh, whatever the factorization is)
+  /// and the stale flag.
+  struct ReuseState {
+    std::vector<double> factored_values;
+    bool stale = true;
+  };
+  ReuseState reuse_state() const;
+  /// Puts a reuse_state() back: factors its values unless the current factorization is of the same values to
+  /// the bit (not counted in factorizations()). std::invalid_argument for values of another pattern size.
+  void restore_reuse_state(const ReuseState& state);
+
   const SparseLu& lu() const { return lu_; }
   int factorizations() const { return factorizations_; }
 

@@ -24,6 +24,9 @@ class SparseLu {
   /// Solves A x = b with the last factorization.
   void solve(std::span<const double> b, std::span<double> x) const;
   bool has_symbolic() const { return symbolic_ != nullptr; }
+  bool has_numeric() const { return numeric_ != nullptr; }
+  /// The values of the last factorization (empty before the first).
+  const std::vector<double>& factored_values() const { return values_; }
   int symbolic_analyses() const { return symbolic_analyses_; }
   const std::vector<std::int64_t>& col_start() const { return col_start_; }
   const std::vector<std::int64_t>& row_index() const { return row_index_; }

@@ -66,6 +66,22 @@ std::string drag_law_scenario(const std::string& scheme) {
          "coupling:  {fluid_solver: drag-law, drag_coefficient: 2.0, every: 4, forces: extrapolate, scheme: " + scheme + "}\n";
 }
 
+/// Two polygons thrown through a FEM fluid (a square spinning at 3 rad/s): 40 DEM steps, 8 fluid steps of
+/// 0.5 ms on a coarse mesh, factorization reuse on (the fluid's GMRES reuses its last factorization from the
+/// third step on, so the checkpoint after 4 fluid steps holds a live, reused factorization).
+const std::string kFemScenario = R"(time: {end: 4.0e-3, dt: 1.0e-4}
+box: {width: 0.05, height: 0.05}
+gravity: [0.0, -9.81]
+material: {density: 2000, young: 1.0e6}
+particles:
+  list:
+    - {vertices: [[-0.005, -0.005], [0.005, -0.005], [0.005, 0.005], [-0.005, 0.005]], position: [0.02, 0.025], velocity: [0.05, -0.1], angular_velocity: 3.0}
+    - {vertices: [[-0.004, -0.003], [0.005, -0.003], [0.0, 0.005]], position: [0.035, 0.012], angle: 0.4, velocity: [-0.05, 0.0]}
+output: {interval: 1.0e-3, xdmf: false}
+fluid: {density: 1000, viscosity: 1.0e-2, mesh_size: 0.008, core_ratio: 0.72}
+coupling: {every: 5, forces: extrapolate}
+)";
+
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 /// Whole run to its end; a run ended after `stop_steps` DEM steps (a multiple of coupling.every: an implicit
@@ -110,6 +126,17 @@ TEST_P(CoupledRestartDragLaw, RunStoppedAtACheckpointAndRestartedWritesTheUninte
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, CoupledRestartDragLaw, ::testing::Values("explicit", "implicit"));
+
+TEST(CoupledRestartFem, RunStoppedAtACheckpointAndRestartedWritesTheUninterruptedRowsBitForBit) {
+  const fs::path dir = fresh_dir("fem");
+  write(dir / "s.yaml", kFemScenario);
+  stop_and_restart(dir, 20);  // after 4 of the 8 fluid steps
+  const H5File checkpoint = cosim::output::open_checkpoint(dir / "stop.h5");
+  EXPECT_TRUE(checkpoint.exists("/fluid/u_nm1"));
+  EXPECT_EQ(checkpoint.int64_attribute("/fluid", "factorization_stale"), 0);  // a factorization to reuse
+  EXPECT_GT(checkpoint.dataset_shape("/fluid/factored_values")[0], 1000u);
+  fs::remove_all(dir);
+}
 
 // SIGKILL of the fluid solver in the middle of a run with periodic checkpoints.
 TEST(CoupledRestartFault, KilledFluidIsNamedTheOutputIsReadableAndTheRestartFinishesTheRun) {

@@ -81,8 +81,8 @@ struct FlowState {
 
 /// Everything a next step of a NavierStokesSolver depends on besides its space, problem and options: for
 /// snapshots and checkpoints (fluid/include/cosim/fluid/pore_flow_state.hpp). Restored on a solver with the same
-/// space, boundary conditions and options, the next steps repeat the original ones to the bit (with
-/// FactorizationReuse off: a reused factorization is not part of it).
+/// space, boundary conditions and options, the next steps repeat the original ones to the bit, also with
+/// FactorizationReuse on (the reused factorization is part of it: `factored_values`).
 struct SolverHistory {
   std::vector<double> solution;             ///< global dofs, TaylorHoodSpace numbering (u, v at P2 nodes, p), SI
   std::vector<Eigen::Vector2d> u_n, u_nm1;  ///< velocity at t_n and t_{n−1} at the P2 nodes, m/s
@@ -90,6 +90,14 @@ struct SolverHistory {
   double dt_previous = 0;                   ///< t_n − t_{n−1}, s (variable-step BDF2)
   double time = 0;                          ///< t_n, s
   std::vector<double> last_residual, last_residual_true_stress;  ///< of the last solve (residual-based forces)
+  /// The linear solver's reuse state (FactorizationReuse; reusing_linear_solver.hpp): the matrix values the
+  /// current factorization was made from, in the system pattern's layout (empty when it is stale or there is
+  /// none: the next solve factors afresh), whether it is stale, and the mass coefficient a0/Δt of that matrix
+  /// (1/s). A restore refactors those values, so the next Krylov solves reuse the same factorization: restored
+  /// runs repeat the original steps to the bit with reuse on too.
+  std::vector<double> factored_values;
+  bool factorization_stale = true;
+  double factored_time_coefficient = 0;
 };
 
 class NavierStokesSolver {
