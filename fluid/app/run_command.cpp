@@ -149,9 +149,10 @@ int run(const RunArguments& args) {
     if (!s.fluid) throw BadInput(args.scenario_file + ": fluid: `fluid run` needs a fluid section");
     if (!s.time.dt) throw BadInput(args.scenario_file + ": time.dt: `fluid run` needs a fixed time step");
     if ((s.box.lid || s.fluid->top == scenario::FluidTop::wall) && s.tapping && s.tapping->amplitude > 0 &&
-        s.tapping->walls == scenario::TappingWalls::bottom)
+        s.tapping->walls == scenario::TappingWalls::bottom && s.fluid->wall_velocity == scenario::FluidWallVelocity::full)
       throw BadInput(args.scenario_file +
-                     ": tapping.walls: tapping only the floor of a closed box pushes fluid into it; use `all` or an open top");
+                     ": tapping.walls: with fluid.wall_velocity full, tapping only the floor of a closed box pushes fluid "
+                     "into it; use `all`, an open top or fluid.wall_velocity tangential");
     if (s.holes.empty()) spdlog::warn("{}: holes: none given; the fluid fills the whole box", args.scenario_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fluid: %s\n", e.what());

@@ -159,9 +159,20 @@ PoreFlow::~PoreFlow() = default;
 PoreFlow::PoreFlow(PoreFlow&&) noexcept = default;
 PoreFlow& PoreFlow::operator=(PoreFlow&&) noexcept = default;
 
+WallVelocities applied_wall_velocities(const WallVelocities& walls, WallVelocityPart part) {
+  if (part == WallVelocityPart::Full) return walls;
+  WallVelocities w;
+  w.floor = {walls.floor.x(), 0.0};
+  w.lid = {walls.lid.x(), 0.0};
+  w.left = {0.0, walls.left.y()};
+  w.right = {0.0, walls.right.y()};
+  return w;
+}
+
 PoreFlowStep PoreFlow::advance(double dt, std::span<const RigidPose> poses, std::span<const Eigen::Vector2d> velocities,
-                               std::span<const double> angular_velocities, const WallVelocities& walls) {
+                               std::span<const double> angular_velocities, const WallVelocities& tapping_walls) {
   auto& m = *impl_;
+  const WallVelocities walls = applied_wall_velocities(tapping_walls, m.config.wall_velocity);
   const std::size_t n = m.config.cores.size();
   if (poses.size() != n || velocities.size() != n || angular_velocities.size() != n)
     throw std::invalid_argument("PoreFlow::advance: expected " + std::to_string(n) + " poses and velocities, got " +

@@ -99,11 +99,13 @@ TEST(FluidRun, HoleOutsideTheBoxIsBadInputAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(FluidRun, TappingOnlyTheFloorOfAClosedBoxIsBadInput) {
+TEST(FluidRun, TappingOnlyTheFloorOfAClosedBoxIsBadInputWhenTheFluidTakesTheNormalVelocity) {
   // Incompressible fluid in a closed box cannot take the floor's inflow: no solution exists.
   const fs::path out = scratch("fluid_run_closed_tap.h5");
   fs::remove(out);
-  EXPECT_EQ(run_fluid("--out " + out.string() + " --set fluid.top=wall --set 'tapping={amplitude: 0.1}'"), 2);
+  EXPECT_EQ(run_fluid("--out " + out.string() +
+                      " --set fluid.top=wall --set fluid.wall_velocity=full --set 'tapping={amplitude: 0.1}'"),
+            2);
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -90,6 +90,47 @@ TEST_P(Hydrostatics, ForceOnEachCoreIsItsBuoyancyAndTorqueVanishes) {
 INSTANTIATE_TEST_SUITE_P(OpenTopAndLid, Hydrostatics, ::testing::Values(false, true),
                          [](const auto& param_info) { return param_info.param ? "Lid" : "OpenTop"; });
 
+TEST(AppliedWallVelocities, TangentialKeepsOnlyEachWallsTangentialComponent) {
+  const WallVelocities tapping{.floor = {1, 2}, .left = {3, 4}, .right = {5, 6}, .lid = {7, 8}};
+  const WallVelocities t = applied_wall_velocities(tapping, WallVelocityPart::Tangential);
+  EXPECT_EQ(t.floor, Eigen::Vector2d(1, 0));
+  EXPECT_EQ(t.lid, Eigen::Vector2d(7, 0));
+  EXPECT_EQ(t.left, Eigen::Vector2d(0, 4));
+  EXPECT_EQ(t.right, Eigen::Vector2d(0, 6));
+  const WallVelocities f = applied_wall_velocities(tapping, WallVelocityPart::Full);
+  EXPECT_EQ(f.floor, tapping.floor);
+  EXPECT_EQ(f.right, tapping.right);
+}
+
+// The paper's floor tapping (Sec. 6) gives the fixed floor a dummy velocity normal to it. With the fluid taking
+// only the tangential part (the default), the fluid at rest around cores at rest stays exactly at rest and
+// hydrostatic through a pulse of 0.5 m/s, with or without a lid: u·n = 0 on the floor, so nothing drives it.
+// Taking the full velocity instead, the same floor pumps fluid at 0.5 m/s through an open top.
+TEST_P(Hydrostatics, TappedFloorLeavesTheFluidAtRestWhenItTakesOnlyTheTangentialVelocity) {
+  PoreFlowConfig config = three_cores(GetParam());
+  PoreFlow flow(config, kPoses);
+  const std::vector<Eigen::Vector2d> v(3, Eigen::Vector2d::Zero());
+  const std::vector<double> omega(3, 0.0);
+  PoreFlowStep step;
+  for (int n = 1; n <= 3; ++n)
+    step = flow.advance(1e-3, kPoses, v, omega, {.floor = {0, 0.5 * std::sin(std::numbers::pi * n / 4)}});
+  double largest = 0;
+  for (const auto& u : flow.state().velocity) largest = std::max(largest, u.norm());
+  EXPECT_LT(largest, 1e-12);
+  for (int i = 0; i < 3; ++i) {
+    const double buoyancy = kRho * kG * geometry::area(config.cores[static_cast<std::size_t>(i)]);
+    EXPECT_NEAR(step.forces[static_cast<std::size_t>(i)].boundary_integral().y(), buoyancy, 1e-6 * buoyancy);
+  }
+  if (GetParam()) return;  // with a lid the full floor velocity has no solution (tested in fluid run)
+  config.wall_velocity = WallVelocityPart::Full;
+  PoreFlow pumped(config, kPoses);
+  pumped.advance(1e-3, kPoses, v, omega, {.floor = {0, 0.5}});
+  // The fluid on the floor moves with it: the largest speed is at least the floor's.
+  largest = 0;
+  for (const auto& u : pumped.state().velocity) largest = std::max(largest, u.y());
+  EXPECT_GE(largest, 0.5 - 1e-12);
+}
+
 TEST(PoreFlow, RotatingCoreKeepsTheFluidAreaThroughRemeshing) {
   PoreFlowConfig config = three_cores(true);
   config.cores = {regular_polygon(5, 3.0e-3, {0, 0}, 0.1)};
@@ -135,6 +176,7 @@ TEST(PoreFlow, RotatingCoreKeepsTheFluidAreaThroughRemeshing) {
 // must stay its buoyancy.
 TEST(PoreFlow, UniformFlowCarryingACoreStaysExactThroughMeshMotionAndRemeshing) {
   PoreFlowConfig config = three_cores(false);
+  config.wall_velocity = WallVelocityPart::Full;  // the floor's normal velocity is part of the uniform flow
   config.cores = {regular_polygon(6, 2.0e-3, {0, 0}, 0.2)};
   config.mesh_size = 1.5e-3;
   config.remesh.max_travel = 1.5e-3;
@@ -171,6 +213,7 @@ TEST(PoreFlow, ReusedFactorizationGivesTheFreshFactorizationsFlow) {
   int reused_krylov = 0;
   const auto run = [&reused_krylov, kSteps](bool reuse, int* factorizations) {
     PoreFlowConfig config = three_cores(false);
+    config.wall_velocity = WallVelocityPart::Full;  // the tapped floor pumps fluid: a harder flow for the reuse
     config.solver.linearization = Linearization::SemiImplicit;
     config.solver.reuse.enabled = reuse;
     std::vector<RigidPose> poses = kPoses;

@@ -91,6 +91,7 @@ fluid:
   mesh_size: 5.0e-4
   min_angle: 30
   top: wall
+  wall_velocity: full
   scheme: semi-implicit
   newton: {tolerance: 1.0e-10, max_iterations: 7}
   remesh_quality: 0.3

@@ -76,6 +76,7 @@ TEST(ScenarioLoad, EveryFieldOfAFullScenario) {
   EXPECT_EQ(s.fluid->mesh_size, 5.0e-4);
   EXPECT_EQ(s.fluid->min_angle, 30.0);
   EXPECT_EQ(s.fluid->top, FluidTop::wall);
+  EXPECT_EQ(s.fluid->wall_velocity, FluidWallVelocity::full);
   EXPECT_EQ(s.fluid->scheme, FluidScheme::semi_implicit);
   EXPECT_EQ(s.fluid->newton.tolerance, 1.0e-10);
   EXPECT_EQ(s.fluid->newton.max_iterations, 7);
@@ -143,6 +144,7 @@ TEST(ScenarioLoad, DefaultsOfOptionalSections) {
   EXPECT_EQ(s.fluid->core_ratio, 0.72);  // paper Sec. 3: core : particle = 0.72 : 1
   EXPECT_EQ(s.fluid->min_angle, 25.0);
   EXPECT_EQ(s.fluid->top, FluidTop::open);
+  EXPECT_EQ(s.fluid->wall_velocity, FluidWallVelocity::tangential);  // walls never move: no flow through them
   EXPECT_EQ(s.fluid->scheme, FluidScheme::newton);
   EXPECT_EQ(s.fluid->newton.tolerance, 1.0e-8);
   EXPECT_EQ(s.fluid->newton.max_iterations, 10);

@@ -26,6 +26,9 @@ std::string_view to_string(PulseShape value) {
 std::string_view to_string(FluidTop value) {
   return value == FluidTop::open ? "open" : "wall";
 }
+std::string_view to_string(FluidWallVelocity value) {
+  return value == FluidWallVelocity::tangential ? "tangential" : "full";
+}
 std::string_view to_string(FluidScheme value) {
   return value == FluidScheme::newton ? "newton" : "semi-implicit";
 }

@@ -138,7 +138,8 @@ Newton read_newton(const Value& value) {
 
 Fluid read_fluid(const Value& value) {
   static constexpr std::string_view kKeys[] = {"density", "viscosity", "core_ratio", "mesh_size",     "min_angle",
-                                               "top",     "scheme",    "newton",     "remesh_quality"};
+                                               "top",     "scheme",    "newton",     "remesh_quality",
+                                               "wall_velocity"};
   const Map map = value.map(kKeys);
   Fluid fluid;
   fluid.density = read_positive(map.required("density"));
@@ -150,6 +151,10 @@ Fluid read_fluid(const Value& value) {
   if (const auto angle = map.find("min_angle")) fluid.min_angle = read_in_interval(*angle, 0.0, false, 33.0, true);
   if (const auto top = map.find("top"))
     fluid.top = read_choice<FluidTop>(*top, {{"open", FluidTop::open}, {"wall", FluidTop::wall}});
+  if (const auto walls = map.find("wall_velocity")) {
+    fluid.wall_velocity = read_choice<FluidWallVelocity>(
+        *walls, {{"tangential", FluidWallVelocity::tangential}, {"full", FluidWallVelocity::full}});
+  }
   if (const auto scheme = map.find("scheme")) {
     fluid.scheme = read_choice<FluidScheme>(
         *scheme, {{"newton", FluidScheme::newton}, {"semi-implicit", FluidScheme::semi_implicit}});

@@ -87,6 +87,7 @@ void write_fluid(YAML::Emitter& out, const Fluid& fluid) {
   write_number(out, "mesh_size", fluid.mesh_size);
   write_number(out, "min_angle", fluid.min_angle);
   write_text(out, "top", to_string(fluid.top));
+  write_text(out, "wall_velocity", to_string(fluid.wall_velocity));
   write_text(out, "scheme", to_string(fluid.scheme));
   out << YAML::Key << "newton" << YAML::Value << YAML::Flow << YAML::BeginMap;
   write_number(out, "tolerance", fluid.newton.tolerance);

@@ -2,7 +2,8 @@
 // Fig. 3), on a mesh that follows the cores (ALE) and is re-meshed when it degrades.
 //
 // Domain: the box [0, width] × [0, height] minus the cores. Boundaries (markers in PoreFlowMarkers): floor, left
-// and right walls with a given (tapping) velocity, the top either traction-free (open) or a wall (lid), and each
+// and right walls with a given (tapping) velocity — by default only its tangential part, see
+// applied_wall_velocities —, the top either traction-free (open) or a wall (lid), and each
 // core a no-slip wall moving rigidly, u = V + ω × (x − x_o) with x_o the core's pose position. Body force ρ_f g,
 // so buoyancy comes out of the pressure integral (eq. 6).
 //
@@ -49,9 +50,16 @@ struct PoreFlowMarkers {
   static constexpr int core(int i) { return kFirstCore + i; }
 };
 
+/// Which part of the walls' tapping velocity becomes the fluid's wall velocity (see `applied_wall_velocities`).
+enum class WallVelocityPart {
+  Tangential,  ///< the tangential part only: the walls stay in place, so no fluid passes through them
+  Full,        ///< the whole vector: a normal part is a flux through the (fixed) wall
+};
+
 struct PoreFlowConfig {
   double width = 0, height = 0;     ///< box, m (> 0)
   bool lid = false;                 ///< top: false = open (traction-free), true = no-slip wall
+  WallVelocityPart wall_velocity = WallVelocityPart::Tangential;  ///< how the tapping velocity reaches the fluid
   double density = 0;               ///< ρ_f, kg/m³ (> 0)
   double viscosity = 0;             ///< μ_f, Pa·s (> 0)
   Eigen::Vector2d gravity{0, -9.81};///< m/s²
@@ -75,6 +83,12 @@ struct WallVelocities {
   Eigen::Vector2d right = Eigen::Vector2d::Zero();
   Eigen::Vector2d lid = Eigen::Vector2d::Zero();
 };
+
+/// The walls' velocities as the fluid's Dirichlet data: with `Tangential` the normal component of each wall's
+/// velocity is dropped (floor and lid keep v_x, the side walls v_y), so u·n = 0 on every wall. The walls of the
+/// paper's tapping (Sec. 6) never move; a normal surface velocity at a fixed wall would inject fluid at the rate
+/// v_n per metre of wall, which with an open top lifts the whole immersed packing (docs/fluid.md, "Tapped walls").
+WallVelocities applied_wall_velocities(const WallVelocities& walls, WallVelocityPart part);
 
 /// Wall-clock seconds of one PoreFlow step, by phase.
 struct PoreFlowSeconds {

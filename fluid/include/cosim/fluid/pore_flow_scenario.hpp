@@ -15,6 +15,8 @@ inline PoreFlowConfig pore_flow_config(const scenario::Scenario& s) {
   c.width = s.box.width;
   c.height = s.box.height;
   c.lid = s.box.lid || f.top == scenario::FluidTop::wall;  // a lid closes the box for the fluid too
+  c.wall_velocity = f.wall_velocity == scenario::FluidWallVelocity::tangential ? WallVelocityPart::Tangential
+                                                                               : WallVelocityPart::Full;
   c.density = f.density;
   c.viscosity = f.viscosity;
   c.gravity = s.gravity;

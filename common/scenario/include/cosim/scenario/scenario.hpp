@@ -151,6 +151,9 @@ struct Output {
 };
 
 enum class FluidTop { open, wall };                ///< YAML: open | wall
+/// Which part of a wall's (dummy) tapping velocity the fluid's no-slip condition takes. YAML: tangential | full.
+/// The walls never move (paper Sec. 6), so a normal surface velocity would be a source of fluid at a fixed wall.
+enum class FluidWallVelocity { tangential, full };
 enum class FluidScheme { newton, semi_implicit };  ///< YAML: newton | semi-implicit
 
 /// fluid.newton: the Newton iteration of the implicit Navier-Stokes step.
@@ -168,6 +171,9 @@ struct Fluid {
   double mesh_size = 0.0;    ///< target triangle edge length, m (> 0, required)
   double min_angle = 25.0;   ///< minimum triangle angle, DEGREES ((0, 33], default 25)
   FluidTop top = FluidTop::open;             ///< top boundary: open (zero traction) or wall (no slip) (default open)
+  /// the walls' tapping velocity as the fluid sees it: tangential part only (no flow through a fixed wall,
+  /// default) or full (the normal part too: fluid enters through a tapped floor)
+  FluidWallVelocity wall_velocity = FluidWallVelocity::tangential;
   FluidScheme scheme = FluidScheme::newton;  ///< time discretisation of the convection term (default newton)
   Newton newton;                             ///< Newton settings (used when scheme is newton)
   double remesh_quality = 0.2;  ///< re-mesh when the worst triangle quality drops below ((0, 1), default 0.2), 1
@@ -243,6 +249,7 @@ std::string_view to_string(AreaRate value);
 std::string_view to_string(TappingWalls value);
 std::string_view to_string(PulseShape value);
 std::string_view to_string(FluidTop value);
+std::string_view to_string(FluidWallVelocity value);
 std::string_view to_string(FluidScheme value);
 std::string_view to_string(CouplingForces value);
 std::string_view to_string(CouplingScheme value);
