@@ -221,10 +221,10 @@ Coupling read_coupling(const Value* value, const ReadContext& context) {
     coupling.max_message_bytes = bytes;
   }
   // Security: an endpoint reachable from the network needs CURVE keys (docs/reliability.md, "Security").
-  const auto read_local_endpoint = [&](const Value& value) {
-    Endpoint endpoint = read_endpoint(value);
+  const auto read_local_endpoint = [&](const Value& endpoint_value) {
+    Endpoint endpoint = read_endpoint(endpoint_value);
     if (!coupling.curve_keys && !is_local(endpoint))
-      value.fail(endpoint.uri + " is reachable from the network; without CURVE keys only ipc:// and tcp on "
+      endpoint_value.fail(endpoint.uri + " is reachable from the network; without CURVE keys only ipc:// and tcp on "
                  "127.0.0.0/8, [::1] or localhost are allowed: set coupling.curve_keys (a folder made by "
                  "`coupler keygen`)");
     return endpoint;
