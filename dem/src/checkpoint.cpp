@@ -2,6 +2,7 @@
 #include "cosim/dem/checkpoint.hpp"
 
 #include "cosim/output/checkpoint_file.hpp"
+#include "cosim/output/checkpoint_group_reader.hpp"
 
 #include <string>
 
@@ -19,60 +20,6 @@ std::vector<double> flatten(std::span<const Vec2> v) {
   }
   return out;
 }
-
-/// Reads a dataset and checks its shape: OutputError "<file>: <path> has shape ..., expected ...".
-class Reader {
- public:
-  Reader(const output::H5File& file, std::string_view group) : file_(file), group_(group) {}
-
-  std::vector<double> doubles(std::string_view name, const output::Shape& shape) const {
-    check(name, shape);
-    return file_.read_doubles(join(group_, name));
-  }
-  std::vector<std::int64_t> int64s(std::string_view name, const output::Shape& shape) const {
-    check(name, shape);
-    return file_.read_int64s(join(group_, name));
-  }
-  std::vector<Vec2> vectors(std::string_view name, std::size_t rows) const {
-    const std::vector<double> flat = doubles(name, {rows, 2});
-    std::vector<Vec2> out(rows);
-    for (std::size_t i = 0; i < rows; ++i) out[i] = Vec2(flat[2 * i], flat[2 * i + 1]);
-    return out;
-  }
-  double number(std::string_view name) const {
-    require_attribute(name);
-    return file_.double_attribute(group_, name);
-  }
-  std::int64_t integer(std::string_view name) const {
-    require_attribute(name);
-    return file_.int64_attribute(group_, name);
-  }
-  std::size_t count(std::string_view name) const {
-    const std::int64_t n = integer(name);
-    if (n < 0) fail("attribute " + join(group_, name) + " is negative");
-    return static_cast<std::size_t>(n);
-  }
-  [[noreturn]] void fail(const std::string& what) const { throw output::OutputError(file_.path().string() + ": " + what); }
-
- private:
-  void require_attribute(std::string_view name) const {
-    if (!file_.exists(group_) || !file_.has_attribute(group_, name))
-      fail("checkpoint lacks attribute " + std::string(name) + " of " + group_);
-  }
-  void check(std::string_view name, const output::Shape& shape) const {
-    const output::Shape found = file_.dataset_shape(join(group_, name));  // "missing dataset" if absent
-    if (found != shape) {
-      auto text = [](const output::Shape& s) {
-        std::string t = "(";
-        for (std::size_t k = 0; k < s.size(); ++k) t += (k ? ", " : "") + std::to_string(s[k]);
-        return t + ")";
-      };
-      fail(join(group_, name) + " has shape " + text(found) + ", expected " + text(shape));
-    }
-  }
-  const output::H5File& file_;
-  std::string group_;
-};
 
 }  // namespace
 
@@ -139,7 +86,7 @@ void write_state(output::H5File& file, std::string_view group, const SimulationS
 }
 
 SimulationState read_state(const output::H5File& file, std::string_view group) {
-  const Reader r(file, group);
+  const output::CheckpointGroupReader r(file, group);
   SimulationState s;
   s.time = r.number("time");
   s.step_count = r.integer("step_count");

@@ -1,6 +1,7 @@
 // PoreFlowState in HDF5 (pore_flow_state.hpp: write_state, read_state), for checkpoints of coupled runs.
 #include "cosim/fluid/pore_flow_state.hpp"
 
+#include "cosim/output/checkpoint_group_reader.hpp"
 #include "cosim/output/h5_file.hpp"
 
 #include <string>
@@ -22,58 +23,19 @@ std::vector<double> flatten(std::span<const RigidPose> poses) {
   return out;
 }
 
-class Reader {
- public:
-  Reader(const output::H5File& file, std::string_view group) : file_(file), group_(group) {}
-  [[noreturn]] void fail(const std::string& what) const { throw output::OutputError(file_.path().string() + ": " + what); }
-  /// The dataset's rows, checking the trailing shape (`columns` = 0: one-dimensional).
-  std::vector<double> doubles(std::string_view name, std::size_t columns, std::size_t* rows = nullptr) const {
-    return read<double>(name, columns, rows);
-  }
-  std::vector<std::int64_t> int64s(std::string_view name, std::size_t columns, std::size_t* rows = nullptr) const {
-    return read<std::int64_t>(name, columns, rows);
-  }
-  std::vector<Eigen::Vector2d> vectors(std::string_view name) const {
-    std::size_t rows = 0;
-    const std::vector<double> flat = doubles(name, 2, &rows);
-    std::vector<Eigen::Vector2d> out(rows);
-    for (std::size_t i = 0; i < rows; ++i) out[i] = {flat[2 * i], flat[2 * i + 1]};
-    return out;
-  }
-  std::vector<RigidPose> poses(std::string_view name) const {
-    std::size_t rows = 0;
-    const std::vector<double> flat = doubles(name, 3, &rows);
-    std::vector<RigidPose> out(rows);
-    for (std::size_t i = 0; i < rows; ++i) out[i] = {{flat[3 * i], flat[3 * i + 1]}, flat[3 * i + 2]};
-    return out;
-  }
-  double number(std::string_view name) const {
-    require(name);
-    return file_.double_attribute(group_, name);
-  }
-  std::int64_t integer(std::string_view name) const {
-    require(name);
-    return file_.int64_attribute(group_, name);
-  }
+/// Rows of (x, y, θ) as poses.
+std::vector<RigidPose> poses(const output::CheckpointGroupReader& r, std::string_view name) {
+  std::size_t rows = 0;
+  const std::vector<double> flat = r.double_rows(name, 3, rows);
+  std::vector<RigidPose> out(rows);
+  for (std::size_t i = 0; i < rows; ++i) out[i] = {{flat[3 * i], flat[3 * i + 1]}, flat[3 * i + 2]};
+  return out;
+}
 
- private:
-  template <class T>
-  std::vector<T> read(std::string_view name, std::size_t columns, std::size_t* rows) const {
-    const std::string path = join(group_, name);
-    const output::Shape shape = file_.dataset_shape(path);  // "missing dataset" if absent
-    const bool ok = columns == 0 ? shape.size() == 1 : shape.size() == 2 && shape[1] == columns;
-    if (!ok) fail(path + " has the wrong shape (expected " + (columns ? "rows × " + std::to_string(columns) : "one dimension") + ")");
-    if (rows) *rows = shape[0];
-    if constexpr (std::is_same_v<T, double>) return file_.read_doubles(path);
-    else return file_.read_int64s(path);
-  }
-  void require(std::string_view name) const {
-    if (!file_.exists(group_) || !file_.has_attribute(group_, name))
-      fail("checkpoint lacks attribute " + std::string(name) + " of " + group_);
-  }
-  const output::H5File& file_;
-  std::string group_;
-};
+std::vector<double> column(const output::CheckpointGroupReader& r, std::string_view name) {
+  std::size_t rows = 0;
+  return r.double_rows(name, 0, rows);
+}
 
 }  // namespace
 
@@ -114,7 +76,7 @@ void write_state(output::H5File& file, std::string_view group, const PoreFlowSta
 }
 
 PoreFlowState read_state(const output::H5File& file, std::string_view group) {
-  const Reader r(file, group);
+  const output::CheckpointGroupReader r(file, group);
   PoreFlowState s;
   s.solver.steps = static_cast<int>(r.integer("steps"));
   s.solver.dt_previous = r.number("solver_dt_previous");
@@ -131,29 +93,29 @@ PoreFlowState read_state(const output::H5File& file, std::string_view group) {
     return static_cast<int>(k);
   };
   std::size_t rows = 0;
-  const std::vector<std::int64_t> triangles = r.int64s("triangles", 3, &rows);
+  const std::vector<std::int64_t> triangles = r.int64_rows("triangles", 3, rows);
   for (std::size_t t = 0; t < rows; ++t)
     s.generated_mesh.triangles.push_back({node(triangles[3 * t], "triangles"), node(triangles[3 * t + 1], "triangles"),
                                           node(triangles[3 * t + 2], "triangles")});
-  const std::vector<std::int64_t> boundary = r.int64s("boundary_edges", 3, &rows);
+  const std::vector<std::int64_t> boundary = r.int64_rows("boundary_edges", 3, rows);
   for (std::size_t e = 0; e < rows; ++e)
     s.generated_mesh.boundary.push_back({node(boundary[3 * e], "boundary_edges"), node(boundary[3 * e + 1], "boundary_edges"),
                                          static_cast<int>(boundary[3 * e + 2])});
-  s.generated_poses = r.poses("generated_poses");
-  s.poses = r.poses("poses");
+  s.generated_poses = poses(r, "generated_poses");
+  s.poses = poses(r, "poses");
   s.p2_nodes = r.vectors("p2_nodes");
   s.p2_previous = r.vectors("p2_previous");
   const std::vector<Eigen::Vector2d> walls = r.vectors("wall_velocities");
   if (walls.size() != 4) r.fail(join(group, "wall_velocities") + " must have 4 rows (floor, left, right, lid)");
   s.boundary.walls = {walls[0], walls[1], walls[2], walls[3]};
   s.boundary.core_velocities = r.vectors("core_velocities");
-  s.boundary.core_angular_velocities = r.doubles("core_angular_velocities", 0);
-  s.solver.solution = r.doubles("solution", 0);
+  s.boundary.core_angular_velocities = column(r, "core_angular_velocities");
+  s.solver.solution = column(r, "solution");
   s.solver.u_n = r.vectors("u_n");
   s.solver.u_nm1 = r.vectors("u_nm1");
-  s.solver.last_residual = r.doubles("last_residual", 0);
-  s.solver.last_residual_true_stress = r.doubles("last_residual_true_stress", 0);
-  s.solver.factored_values = r.doubles("factored_values", 0);
+  s.solver.last_residual = column(r, "last_residual");
+  s.solver.last_residual_true_stress = column(r, "last_residual_true_stress");
+  s.solver.factored_values = column(r, "factored_values");
   return s;
 }
 
