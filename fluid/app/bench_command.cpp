@@ -126,7 +126,13 @@ void run(const BenchArguments& args) {
       writer->write(solver, holes);
     };
   }
-  const BenchmarkResult result = run_benchmark(args.name, options);
+  BenchmarkResult result;
+  try {
+    result = run_benchmark(args.name, options);
+  } catch (const FlowBlowUp&) {
+    if (writer) writer->close();  // the frames observed before the blow-up stay readable
+    throw;                        // main: "fluid: error: <bench>: step N: ... flow blow-up at t = ...", exit 1
+  }
   if (writer) writer->close();
   if (args.json) {
     std::printf("%s\n", to_json(result).dump().c_str());

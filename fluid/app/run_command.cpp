@@ -39,6 +39,7 @@ namespace {
 
 constexpr int kExitSolverFailed = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitBlowUp = 4;  // as `dem run`: the flow blew up (NavierStokesSolver's FlowBlowUp)
 
 struct RunArguments {
   std::string scenario_file;
@@ -234,6 +235,12 @@ int run(const RunArguments& args) {
       }
       progress.update(t, n);
     }
+  } catch (const FlowBlowUp& e) {
+    std::fprintf(stderr, "fluid: step %lld (t = %.6g s): %s\nfluid: the frames written before step %lld are kept in %s\n",
+                 static_cast<long long>(n), static_cast<double>(n) * dt, e.what(), static_cast<long long>(n),
+                 out.string().c_str());
+    file->close();
+    return kExitBlowUp;
   } catch (const std::exception& e) {
     // The run file keeps every finished frame.
     std::fprintf(stderr, "fluid: step %lld (t = %.6g s): %s\n", static_cast<long long>(n),

@@ -2,6 +2,7 @@
 # CGAL is PRIVATE (it adds -frounding-math) and confined to src/mesher.cpp, the one costly translation unit.
 add_library(cosim_fluid_mesh
   src/mesher.cpp
+  src/ring_mesh.cpp
   src/quality.cpp
   src/mesh_motion.cpp
   src/point_locator.cpp

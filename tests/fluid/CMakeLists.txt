@@ -1,6 +1,6 @@
 # Tests of cosim::fluid (docs/fluid.md). Budget: the whole folder well under 6 minutes on one core (Release).
 cosim_add_test(NAME fluid_unit_tests
-  SOURCES test_reference_element.cpp test_taylor_hood_space.cpp test_solver_api.cpp
+  SOURCES test_reference_element.cpp test_taylor_hood_space.cpp test_solver_api.cpp test_blow_up.cpp
   LIBS cosim::fluid cosim::options
   LABELS unit TIMEOUT 120)
 target_include_directories(fluid_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/fluid/src")
@@ -31,4 +31,9 @@ if(DEBIAN_PYTHON3)
   add_test(NAME fluid_bench_out_stores_the_exact_poiseuille_fields
            COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py" $<TARGET_FILE:fluid>)
   set_tests_properties(fluid_bench_out_stores_the_exact_poiseuille_fields PROPERTIES LABELS system TIMEOUT 60)
+  # `fluid run` stops an exploding semi-implicit run: exit 4, step and time named, the frames before kept.
+  add_test(NAME fluid_run_stops_a_blow_up
+           COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/check_run_blow_up.py" $<TARGET_FILE:fluid>
+                   "${PROJECT_SOURCE_DIR}/tests/fluid_mesh/data/hydrostatic_holes.yaml")
+  set_tests_properties(fluid_run_stops_a_blow_up PROPERTIES LABELS system TIMEOUT 60)
 endif()

@@ -15,6 +15,8 @@
 
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,6 +56,25 @@ struct SolverOptions {
   int max_newton_iterations = 20;
   double absolute_tolerance = 1e-10;  ///< on ‖R‖₂ of the free rows (momentum in N/m, continuity in m²/s)
   double relative_tolerance = 1e-12;  ///< on ‖R‖₂ / ‖R₀‖₂
+  /// Blow-up check after every time step (docs/fluid.md, "Blow-up check"): a non-finite dof, or a speed above
+  /// this multiple of the run's speed scale U_ref, throws FlowBlowUp. 0: only non-finite values are checked.
+  double blow_up_speed_factor = 10;
+};
+
+/// Thrown by NavierStokesSolver::advance when the new state is not physical: a non-finite dof, or a speed
+/// max|u| > blow_up_speed_factor · U_ref, with U_ref the largest of the boundary speeds, sqrt(|g| L) and
+/// sqrt(|f|/ρ L) seen so far (L the diagonal of the mesh's bounding box); for a flow driven by none of them
+/// (a decaying initial field), the largest speed of the state given to set_state. The solver's state is that
+/// of the failed step: the run is over (keep what was written before).
+class FlowBlowUp : public std::runtime_error {
+ public:
+  FlowBlowUp(const std::string& what, double time, double max_speed, double speed_limit)
+      : std::runtime_error(what), time_(time), max_speed_(max_speed), speed_limit_(speed_limit) {}
+  double time() const { return time_; }                ///< t_{n+1} of the failed step, s
+  double max_speed() const { return max_speed_; }      ///< largest |u| of the failed state, m/s (NaN if non-finite)
+  double speed_limit() const { return speed_limit_; }  ///< blow_up_speed_factor · U_ref, m/s
+ private:
+  double time_, max_speed_, speed_limit_;
 };
 
 /// Wall-clock seconds spent in the phases of one solve (a steady solve or one time step).
@@ -114,7 +135,8 @@ class NavierStokesSolver {
   StepReport solve_steady();
   /// One step t → t + dt. `mesh_velocity` (P2 nodes; nullptr: fixed mesh) enters the convection as (u − w)·∇u;
   /// the step is taken on the current node positions (call `set_mesh_nodes` first for an ALE move).
-  /// Throws std::invalid_argument if dt <= 0 or w has the wrong size; std::runtime_error if Newton fails.
+  /// Throws std::invalid_argument if dt <= 0 or w has the wrong size; std::runtime_error if Newton fails;
+  /// FlowBlowUp if the new state is non-finite or far faster than anything drives it (SolverOptions).
   StepReport advance(double dt, const MeshVelocity* mesh_velocity = nullptr);
 
   /// Replaces the state (initial condition, or a field transferred after re-meshing). Forgets the BDF history:
