@@ -224,4 +224,33 @@ TEST(CoupledRestartFault, MissingForeignAndIncompleteCheckpointsAreRefusedByName
   fs::remove_all(dir);
 }
 
+// `dem serve` starts a prepared packing as `dem run` does, with its stored springs and predictor history: a dry
+// coupled run from the re-prepared narrow packing (190 polygons, more than 100 non-zero stored springs) is
+// `dem run` to the bit, 50 steps.
+TEST(PreparedSpringsThroughTheCoupler, DryCoupledRunFromAPreparedPackingIsDemRunBitForBit) {
+  const fs::path dir = fresh_dir("prepared");
+  const std::string packing = kSource + "/scenarios/prepared/narrow.h5";
+  {  // the case is the intended one: the packing stores non-zero tangential springs
+    const H5File file = H5File::open_read(packing);
+    ASSERT_TRUE(file.exists("/dem/final_state/contact_history_area_spring"));
+    const auto memory = file.read_doubles("/dem/final_state/contact_history_area_spring");
+    std::size_t springs = 0;
+    for (std::size_t j = 1; j < memory.size(); j += 2) springs += memory[j] != 0.0;
+    ASSERT_GT(springs, 100u);
+  }
+  const std::string run = "run '" + kSource + "/scenarios/paper/narrow-all-dry.yaml' --set time.end=5.0e-4 "
+                          "--set output.interval=1.0e-4 --set output.xdmf=false --log-level warn --out ";
+  ASSERT_EQ(run_program("dem", run + "dem.h5", dir), 0) << read_text(dir / "stderr.txt");
+  ASSERT_EQ(coupler(run + "coupled.h5", dir), 0) << read_text(dir / "stderr.txt");
+  const H5File a = H5File::open_read(dir / "dem.h5"), b = H5File::open_read(dir / "coupled.h5");
+  for (const std::string dataset : {"/frames/step", "/frames/time", "/frames/position", "/frames/angle",
+                                    "/frames/velocity", "/frames/angular_velocity"}) {
+    const auto x = rows(a, dataset, 0, 50), y = rows(b, dataset, 0, 50);
+    ASSERT_FALSE(x.empty()) << dataset;
+    ASSERT_EQ(x.size(), y.size()) << dataset;
+    EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size()), 0) << dataset;
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
