@@ -138,25 +138,77 @@ TEST(CoupledRestartFem, RunStoppedAtACheckpointAndRestartedWritesTheUninterrupte
   fs::remove_all(dir);
 }
 
-// SIGKILL of the fluid solver in the middle of a run with periodic checkpoints.
-TEST(CoupledRestartFault, KilledFluidIsNamedTheOutputIsReadableAndTheRestartFinishesTheRun) {
-  const fs::path dir = fresh_dir("kill");
-  write(dir / "s.yaml", drag_law_scenario("explicit"));
+/// `--restart CHECKPOINT` to 3 ms after the checkpoint, and an uninterrupted run to the same end: the stopped
+/// run's rows up to the checkpoint's step and the continuation's rows are the uninterrupted run's.
+void restart_matches_uninterrupted(const fs::path& dir, const fs::path& checkpoint, const fs::path& stopped_run) {
+  const std::int64_t stop = checkpoint_step(checkpoint);
+  const double stop_time = cosim::output::open_checkpoint(checkpoint).double_attribute("/coupler", "time");
+  ASSERT_LT(stop_time, 19.0) << "the run finished before it was stopped: nothing to restart";
+  std::ostringstream end;
+  end.precision(17);
+  end << "--set time.end=" << stop_time + 0.003;
+  ASSERT_EQ(coupler("run s.yaml " + end.str() + " --out whole.h5 --log-level warn", dir), 0) << read_text(dir / "stderr.txt");
+  ASSERT_EQ(coupler("run s.yaml " + end.str() + " --restart " + checkpoint.string() + " --out second.h5 --log-level warn", dir), 0)
+      << read_text(dir / "stderr.txt");
+  const std::int64_t final_step = last_step(dir / "whole.h5");
+  ASSERT_LT(stop, final_step);
+  EXPECT_EQ(last_step(dir / "second.h5"), final_step);
+  expect_same_rows(dir / "whole.h5", stopped_run, 0, stop);
+  expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, final_step);
+}
+
+/// Starts `coupler run s.yaml --set time.end=20 --out OUT --checkpoint CHECKPOINT EXTRA...` (a run far longer
+/// than any test waits) with stderr to `err`; returns its pid.
+pid_t spawn_long_coupler(const fs::path& dir, const fs::path& out, const fs::path& checkpoint,
+                         const std::vector<std::string>& extra, const fs::path& err) {
   const std::string coupler_path = std::string(COSIM_BINARY_DIR) + "/bin/coupler";
-  // Far longer than the wait below (20 s simulated), so the kill always lands inside the time loop.
   std::vector<std::string> args{coupler_path, "run", (dir / "s.yaml").string(), "--set", "time.end=20",
-                                "--out", (dir / "killed.h5").string(), "--checkpoint", (dir / "last.h5").string(),
-                                "--checkpoint-every", "0.002"};
+                                "--out", out.string(), "--checkpoint", checkpoint.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
-  const std::string err_path = (dir / "killed_stderr.txt").string();
-  posix_spawn_file_actions_addopen(&files, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, coupler_path.c_str(), &files, nullptr, argv.data(), environ), 0);
+  // Started directly (no shell in between), so a signal goes to the coupler itself.
+  EXPECT_EQ(posix_spawn(&pid, coupler_path.c_str(), &files, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&files);
+  return pid;
+}
+
+// SIGINT to `coupler run --checkpoint` (no periodic checkpoints): it finishes the coupled step, writes the
+// checkpoint, stops the solvers and exits 130; the restart continues the run bit for bit.
+TEST(CoupledRestartFault, SigintWritesACheckpointExits130AndTheRestartMatchesTheUninterruptedRun) {
+  const fs::path dir = fresh_dir("sigint");
+  write(dir / "s.yaml", drag_law_scenario("explicit"));
+  const fs::path out = dir / "first.h5", checkpoint = dir / "stop.h5", err = dir / "first_stderr.txt";
+  const pid_t pid = spawn_long_coupler(dir, out, checkpoint, {}, err);
+  // Once the solvers are started the time loop follows within a fraction of a second; then interrupt it (the
+  // restart's uninterrupted reference runs to the stop, so an early stop keeps the test short).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && read_text(err).find("fluid: started") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "the coupler died by a signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_text(err);
+  EXPECT_NE(read_text(err).find("--restart " + checkpoint.string()), std::string::npos) << read_text(err);
+  ASSERT_TRUE(fs::exists(checkpoint)) << read_text(err);
+  EXPECT_GE(last_step(out), 0);  // the stopped run's file is readable
+  restart_matches_uninterrupted(dir, checkpoint, out);
+  fs::remove_all(dir);
+}
+
+// SIGKILL of the fluid solver in the middle of a run with periodic checkpoints.
+TEST(CoupledRestartFault, KilledFluidIsNamedTheOutputIsReadableAndTheRestartFinishesTheRun) {
+  const fs::path dir = fresh_dir("kill");
+  write(dir / "s.yaml", drag_law_scenario("explicit"));
+  const std::string err_path = (dir / "killed_stderr.txt").string();
+  const pid_t pid = spawn_long_coupler(dir, dir / "killed.h5", dir / "last.h5", {"--checkpoint-every", "0.002"}, err_path);
   // The fluid's pid from the coupler's log; wait for the second checkpoint, so one is on disk mid-run.
   const std::regex started("fluid: started .* \\(pid ([0-9]+)\\)");
   pid_t fluid = 0;
@@ -183,20 +235,7 @@ TEST(CoupledRestartFault, KilledFluidIsNamedTheOutputIsReadableAndTheRestartFini
   const auto last = killed.frame(killed.frame_count() - 1);
   for (const auto& x : last.position) EXPECT_TRUE(std::isfinite(x.x()) && std::isfinite(x.y()));
   // --restart from the last checkpoint finishes a run ending 3 ms after it, as the uninterrupted run does.
-  const std::int64_t stop = checkpoint_step(dir / "last.h5");
-  const double stop_time = cosim::output::open_checkpoint(dir / "last.h5").double_attribute("/coupler", "time");
-  ASSERT_LT(stop_time, 19.0);
-  std::ostringstream end;
-  end.precision(17);
-  end << "--set time.end=" << stop_time + 0.003;
-  ASSERT_EQ(coupler("run s.yaml " + end.str() + " --out whole.h5 --log-level warn", dir), 0) << read_text(dir / "stderr.txt");
-  ASSERT_EQ(coupler("run s.yaml " + end.str() + " --restart last.h5 --out second.h5 --log-level warn", dir), 0)
-      << read_text(dir / "stderr.txt");
-  const std::int64_t final_step = last_step(dir / "whole.h5");
-  ASSERT_LT(stop, final_step);
-  EXPECT_EQ(last_step(dir / "second.h5"), final_step);
-  expect_same_rows(dir / "whole.h5", dir / "killed.h5", 0, stop);
-  expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, final_step);
+  restart_matches_uninterrupted(dir, dir / "last.h5", dir / "killed.h5");
   fs::remove_all(dir);
 }
 
