@@ -20,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -85,6 +86,9 @@ class PoreFlowServer final : public wire::SolverBackend {
     if (request.substeps != 1)
       throw wire::InvalidRequest("StepRequest of " + std::to_string(request.substeps) +
                                  " substeps: the fluid takes one step of dt per request (substeps 1)");
+    // The implicit scheme's snapshot/restore is the fluid's work (the restore re-factors the mesh extension):
+    // reported in `compute`, not left to the coupler's `messaging`.
+    const auto keep_start = std::chrono::steady_clock::now();
     if (request.repeat) {
       if (!start_state_ || request.step != last_step_)
         throw wire::InvalidRequest("StepRequest repeats step " + std::to_string(request.step) +
@@ -96,6 +100,7 @@ class PoreFlowServer final : public wire::SolverBackend {
       start_state_ = flow_->snapshot();
     }
     last_step_ = request.step;
+    const double keep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - keep_start).count();
     const auto poses = poses_of(request.states);
     const auto result = flow_->advance(request.dt, poses, velocities, angular, walls_from(request.walls));
     if (!result.converged)
@@ -112,7 +117,7 @@ class PoreFlowServer final : public wire::SolverBackend {
       reply.loads[i].viscous = {f.viscous, f.torque_viscous};     // eqs. (7)-(8)
     }
     reply.seconds.mesh = result.seconds.mesh_motion + result.seconds.remesh;
-    reply.seconds.compute = std::max(0.0, result.seconds.total - reply.seconds.mesh);
+    reply.seconds.compute = std::max(0.0, result.seconds.total - reply.seconds.mesh) + keep_seconds;
     reply.remeshes = static_cast<std::uint32_t>(result.remesh_count - remeshes_);
     remeshes_ = result.remesh_count;
     return reply;
