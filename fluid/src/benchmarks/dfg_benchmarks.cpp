@@ -5,9 +5,11 @@
 // c_D = 2 F_x/(ρ Ū² D), c_L = 2 F_y/(ρ Ū² D); Δp = p(0.15, 0.2) − p(0.25, 0.2) (two mesh vertices).
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "benchmark_support.hpp"
 #include "cosim/fluid/field_evaluation.hpp"
+#include "cosim/fluid/mesh/ring_mesh.hpp"
 
 namespace cosim::fluid {
 
@@ -22,18 +24,43 @@ constexpr double kLength = 2.2, kHeight = 0.41, kDiameter = 0.1, kViscosity = 1e
 const Eigen::Vector2d kCentre(0.2, 0.2);
 constexpr int kInflow = 1, kWall = 2, kOutflow = 3, kCylinder = 4;
 
-/// Mesh of level L: the cylinder polygon has 24·2^L sides (vertices at angles 0 and π, so the Δp points are
+/// Level 1 (23,892 DOFs, the size of the 22k comparison with the FreeFEM peer): a structured ring around the
+/// cylinder (ring_mesh.hpp): 96 rays, 9 layers from 2 mm growing by 1.2 (r_M = 0.0916 m, last layer 8.6 mm,
+/// arc spacing there 6.0 mm), then CGAL with the local size h_M + 0.3 d (d beyond r_M) up to 0.05. Chosen from
+/// 25 ring candidates at 20k–34k DOFs (docs/fluid.md, "The level-1 ring mesh").
+Mesh dfg_ring_mesh(const Domain& channel) {
+  CircleRing ring;
+  ring.centre = kCentre;
+  ring.radius = 0.5 * kDiameter;
+  ring.sides = 96;
+  ring.layer_radii = geometric_layer_radii(ring.radius, 0.002, 1.2, 9);
+  ring.marker = kCylinder;
+  const double r_outer = ring.layer_radii.back();
+  const double h_ring = 2 * M_PI * r_outer / ring.sides;  // arc spacing of the outermost circle
+  const double h_far = 0.05, grading = 0.3;
+  MeshSizing sizing;
+  sizing.max_edge = h_far;
+  sizing.min_angle_deg = 28;
+  sizing.size_at = [h_ring, h_far, grading, r_outer](const Eigen::Vector2d& x) {
+    const double d = std::max(0.0, (x - kCentre).norm() - r_outer);
+    return std::min(h_far, h_ring + grading * d);
+  };
+  return generate_mesh_with_ring(channel, ring, sizing);
+}
+
+/// Mesh of level L ≠ 1: the cylinder polygon has 24·2^L sides (vertices at angles 0 and π, so the Δp points are
 /// nodes); the local size h_c + 0.15 d grows with the distance d from the cylinder up to 0.08/2^L in the far
-/// field. About 22k, 65k and 250k DOFs at levels 1, 2, 3 (the grading chosen by a parameter study at level 2:
-/// docs/fluid.md).
+/// field. About 65k and 250k DOFs at levels 2, 3 (the grading chosen by a parameter study at level 2:
+/// docs/fluid.md). Level 1 is the ring mesh above.
 Mesh dfg_mesh(int level) {
+  Domain domain;
+  domain.outer = {{0, 0}, {kLength, 0}, {kLength, kHeight}, {0, kHeight}};
+  domain.outer_markers = {kWall, kOutflow, kWall, kInflow};
+  if (level == 1) return dfg_ring_mesh(domain);
   const int sides = 24 << level;
   const double h_cylinder = M_PI * kDiameter / sides;
   const double h_far = 0.08 / (1 << level);
   const double grading = 0.15;  // growth of the local size with the distance from the cylinder
-  Domain domain;
-  domain.outer = {{0, 0}, {kLength, 0}, {kLength, kHeight}, {0, kHeight}};
-  domain.outer_markers = {kWall, kOutflow, kWall, kInflow};
   geometry::Polygon circle;
   for (int k = 0; k < sides; ++k) {
     const double a = 2 * M_PI * k / sides;
@@ -146,7 +173,12 @@ UnsteadyRun run_unsteady(DfgSetup& dfg, BenchmarkResult& result, const Benchmark
   UnsteadyRun run;
   int steps = 0;
   while (dfg.solver.time() < end_time - 1e-12) {
-    add_step(result, dfg.solver.advance(std::min(dt, end_time - dfg.solver.time())));
+    try {
+      add_step(result, dfg.solver.advance(std::min(dt, end_time - dfg.solver.time())));
+    } catch (const FlowBlowUp& e) {  // name the step of this run
+      throw FlowBlowUp(result.bench + ": step " + std::to_string(result.time_steps + steps + 1) + ": " + e.what(),
+                       e.time(), e.max_speed(), e.speed_limit());
+    }
     ++steps;
     const double t = dfg.solver.time();
     const Coefficients c = coefficients(dfg.solver, 1.0);  // Ū = 1 for 2D-2 and 2D-3 (U_max = 1.5)
