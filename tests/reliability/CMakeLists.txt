@@ -2,3 +2,6 @@
 # each provoked with a time step far too large.
 cosim_add_test(NAME test_reliability_blow_up SOURCES test_blow_up.cpp LIBS cosim::output LABELS system TIMEOUT 240)
 add_dependencies(test_reliability_blow_up coupler dem fluid)
+# Damaged HDF5 input refused before libhdf5 reads it (a vlen string's stored length against the file size).
+cosim_add_test(NAME test_reliability_damaged_files SOURCES test_damaged_files.cpp LIBS cosim::output hdf5::hdf5
+  LABELS unit TIMEOUT 60)

@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <array>
 #include <optional>
 #include <system_error>
@@ -430,6 +431,37 @@ std::vector<std::int64_t> H5File::read_int64_rows(std::string_view path, std::si
   return read_rows<std::int64_t>(id(), path_.string(), path, ElementType::kInt64, std::pair{first_row, row_count});
 }
 
+// A variable-length string's stored value is a global-heap reference whose first 4 bytes (little-endian) are the
+// string's length. H5Dread converts through a buffer of that length, allocated and zeroed inside libhdf5 before
+// any user allocator is asked: a damaged length (fuzz_run_file found 3.2 GB in a 1 MB file) would exhaust memory.
+// So the length is read from the file first and must not exceed the file's size. Our writer stores scalar strings
+// contiguously; another layout (compact, chunked) is refused, since its stored value cannot be checked this way.
+namespace {
+
+void check_variable_string_length(const std::filesystem::path& path_, hid_t dataset, std::string_view path) {
+  const auto where = [&](const std::string& what) { return path_.string() + ": " + what; };
+  detail::Handle dcpl(H5Dget_create_plist(dataset), H5Pclose);
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CONTIGUOUS)
+    throw OutputError(where(std::string(path) + ": a variable-length string not stored contiguously (as cosim writes "
+                                                "it); refused, its stored length cannot be checked"));
+  const haddr_t offset = H5Dget_offset(dataset);
+  if (offset == HADDR_UNDEF) throw OutputError(where(std::string(path) + ": the string has no stored value"));
+  std::error_code error;
+  const auto file_size = std::filesystem::file_size(path_, error);
+  unsigned char bytes[4] = {0, 0, 0, 0};
+  std::FILE* raw = error ? nullptr : std::fopen(path_.c_str(), "rb");
+  const bool read = raw && std::fseek(raw, static_cast<long>(offset), SEEK_SET) == 0 && std::fread(bytes, 1, 4, raw) == 4;
+  if (raw) std::fclose(raw);
+  if (!read) throw OutputError(where(std::string(path) + ": cannot read the string's stored length (truncated file)"));
+  const std::uint64_t length = std::uint64_t{bytes[0]} | std::uint64_t{bytes[1]} << 8 | std::uint64_t{bytes[2]} << 16 |
+                               std::uint64_t{bytes[3]} << 24;
+  if (length > file_size)
+    throw OutputError(where(std::string(path) + ": the string's stored length of " + std::to_string(length) +
+                            " bytes exceeds the file's size of " + std::to_string(file_size) + " bytes (damaged file)"));
+}
+
+}  // namespace
+
 std::string H5File::read_string_dataset(std::string_view path) const {
   QuietHdf5Errors quiet;
   detail::Handle dataset = open_dataset(id(), path_.string(), path);
@@ -438,6 +470,7 @@ std::string H5File::read_string_dataset(std::string_view path) const {
   if (H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1) {
     throw OutputError(where(std::string(path) + ": not a scalar string dataset"));
   }
+  if (H5Tis_variable_str(type.get()) > 0) check_variable_string_length(path_, dataset.get(), path);
   return read_string(type.get(), [&](hid_t memory, void* out) {
     return H5Dread(dataset.get(), memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, out);
   });
