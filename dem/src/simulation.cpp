@@ -65,9 +65,6 @@ Simulation::Simulation(std::vector<Particle> particles, Parameters params)
     offset_.push_back(offset_.back() + static_cast<std::int32_t>(p.body.size()));
   }
   world_.resize(static_cast<std::size_t>(offset_.back()));
-  world_edges_.resize(world_.size());
-  edge_tolerances_.resize(world_.size());
-  vertex_mean_.resize(n);
   box_lo_.resize(n);
   box_hi_.resize(n);
   position_.resize(n);
@@ -117,27 +114,17 @@ void Simulation::update_world_outlines() {
   for (std::size_t i = 0; i < n; ++i) {
     const double c = std::cos(angle_[i]), s = std::sin(angle_[i]);
     const Vec2 x = position_[i];
-    const std::size_t begin = static_cast<std::size_t>(offset_[i]);
-    Vec2* out = world_.data() + begin;
+    Vec2* out = world_.data() + offset_[i];
+    Vec2 lo = Vec2::Constant(kInfinity), hi = Vec2::Constant(-kInfinity);
     for (const Vec2& v : particles_[i].body) {
       *out = Vec2(x.x() + c * v.x() - s * v.y(), x.y() + s * v.x() + c * v.y());
+      lo = lo.cwiseMin(*out);
+      hi = hi.cwiseMax(*out);
       ++out;
     }
-    const std::size_t size = particles_[i].body.size();
-    const geometry::PreparedPolygon prepared =
-        geometry::prepare_polygon({world_.data() + begin, size}, {world_edges_.data() + begin, size},
-                                  {edge_tolerances_.data() + begin, size});
-    box_lo_[i] = prepared.lo;
-    box_hi_[i] = prepared.hi;
-    vertex_mean_[i] = prepared.vertex_mean;
+    box_lo_[i] = lo;
+    box_hi_[i] = hi;
   }
-}
-
-geometry::PreparedPolygon Simulation::prepared_outline(std::int32_t i) const {
-  const auto begin = static_cast<std::size_t>(offset_[i]);
-  const auto size = static_cast<std::size_t>(offset_[i + 1] - offset_[i]);
-  return {{world_.data() + begin, size}, {world_edges_.data() + begin, size}, {edge_tolerances_.data() + begin, size},
-          box_lo_[i], box_hi_[i], vertex_mean_[i]};
 }
 
 const Simulation::ContactHistory* Simulation::previous(std::uint64_t key) {
@@ -178,7 +165,7 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     if (d.squaredNorm() >= reach * reach) return;
     if ((box_lo_[i].array() > box_hi_[j].array()).any() || (box_lo_[j].array() > box_hi_[i].array()).any()) return;
     const geometry::OverlapMeasures overlap =
-        geometry::overlap_measures(prepared_outline(i), prepared_outline(j), {xi, velocity_[i], angular_velocity_[i]},
+        geometry::overlap_measures(outline(i), outline(j), {xi, velocity_[i], angular_velocity_[i]},
                                    {position_[j], velocity_[j], angular_velocity_[j]});
     if (overlap.empty()) return;
     if (overlap.area > kMaxOverlapFraction * std::min(area_[i], area_[j]))

@@ -155,8 +155,21 @@ TEST(ConvexIntersection, ResultIsCcwAndOrderIndependentArea) {
 
 TEST(ConvexIntersection, TooManyVerticesForTheInlineKernel) {
   Polygon many;
-  for (int k = 0; k < 40; ++k) many.emplace_back(std::cos(2 * std::numbers::pi * k / 40), std::sin(2 * std::numbers::pi * k / 40));
+  const int corners = static_cast<int>(kMaxVertices) + 8;
+  for (int k = 0; k < corners; ++k)
+    many.emplace_back(std::cos(2 * std::numbers::pi * k / corners), std::sin(2 * std::numbers::pi * k / corners));
   EXPECT_THROW(overlap_of(many, many), std::length_error);
+  // At the cap (a 64-gon, issue #5's settling disk) the inline kernel works and agrees with the vector API.
+  Polygon disk, shifted;
+  for (std::size_t k = 0; k < kMaxVertices; ++k) {
+    const double phi = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(kMaxVertices);
+    disk.emplace_back(std::cos(phi), std::sin(phi));
+    shifted.emplace_back(1.5 + std::cos(phi + 0.01), 0.2 + std::sin(phi + 0.01));
+  }
+  const Overlap at_cap = overlap_of(disk, shifted);
+  ASSERT_FALSE(at_cap.empty());
+  EXPECT_NEAR(at_cap.area, area(convex_intersection(disk, shifted)), 1e-14);
+  EXPECT_EQ(at_cap.crossings.size(), 2u);
   EXPECT_NEAR(area(convex_intersection(many, many)), area(many), 1e-14);
 }
 
@@ -255,7 +268,7 @@ namespace {
 
 // The hot-path measures promise the same bits as the general Overlap followed by overlap_area_rate (the DEM's
 // results must not depend on which form it uses): exact equality, over random shallow-to-deep contacts of
-// Sec. 5.1-like shapes, for the span form, the prepared form and the half-plane form.
+// Sec. 5.1-like shapes, for a pair of polygons and for a polygon against a wall.
 TEST(OverlapMeasures, BitIdenticalToOverlapAndAreaRate) {
   std::uint64_t seed = 987654321;
   const auto uniform = [&seed] {  // 64-bit LCG (Knuth's MMIX constants), value in [0, 1)
@@ -281,14 +294,9 @@ TEST(OverlapMeasures, BitIdenticalToOverlapAndAreaRate) {
     const RigidMotion first{ca, {0.2 * uniform() - 0.1, 0.2 * uniform() - 0.1}, 30 * uniform() - 15};
     const RigidMotion second{cb, {0.2 * uniform() - 0.1, 0.2 * uniform() - 0.1}, 30 * uniform() - 15};
     const Overlap o = overlap_of(a, b);
-    std::array<Vec2, kMaxVertices> edges_a, edges_b;
-    std::array<double, kMaxVertices> tolerances_a, tolerances_b;
-    const OverlapMeasures span_form = overlap_measures(a, b, first, second);
-    const OverlapMeasures prepared_form = overlap_measures(prepare_polygon(a, edges_a, tolerances_a),
-                                                           prepare_polygon(b, edges_b, tolerances_b), first, second);
-    for (const OverlapMeasures& m : {span_form, prepared_form}) {
-      ASSERT_EQ(m.empty(), o.empty()) << "trial " << trial;
-      if (o.empty()) continue;
+    const OverlapMeasures m = overlap_measures(a, b, first, second);
+    ASSERT_EQ(m.empty(), o.empty()) << "trial " << trial;
+    if (!o.empty()) {
       EXPECT_EQ(m.area, o.area) << "trial " << trial;
       EXPECT_EQ(m.centroid, o.centroid) << "trial " << trial;
       EXPECT_EQ(m.area_rate, overlap_area_rate(o, first, second)) << "trial " << trial;
@@ -317,21 +325,6 @@ TEST(OverlapMeasures, BitIdenticalToOverlapAndAreaRate) {
     ASSERT_EQ(wm.crossing_count, w.crossings.size()) << "trial " << trial;
   }
   EXPECT_GT(overlapping, 300);  // most placements overlap (centre distance 1.7–2.3 mm, radii 1–1.2 mm)
-}
-
-TEST(PreparedPolygon, EdgesBoxMeanAndBufferSizeCheck) {
-  const Polygon sq = rectangle(1, 2, 3, 5);
-  std::array<Vec2, 4> edges;
-  std::array<double, 4> tolerances;
-  const PreparedPolygon p = prepare_polygon(sq, edges, tolerances);
-  EXPECT_EQ(p.edges[0], Vec2(2, 0));
-  EXPECT_EQ(p.edges[3], Vec2(0, -3));  // cyclic: the last vertex back to the first
-  EXPECT_EQ(p.lo, Vec2(1, 2));
-  EXPECT_EQ(p.hi, Vec2(3, 5));
-  EXPECT_EQ(p.vertex_mean, Vec2(2, 3.5));
-  for (double t : p.edge_tolerances) EXPECT_GT(t, 0.0);
-  std::array<Vec2, 3> short_edges;
-  EXPECT_THROW(prepare_polygon(sq, short_edges, tolerances), std::length_error);
 }
 
 }  // namespace

@@ -50,12 +50,12 @@ double on_line_tolerance(const Vec2& origin, const Vec2& direction) {
 // Keeps the part of `in` where side(x) = cross(direction, x − origin) ≥ 0 (left of the directed line).
 // Points on the line (within on_line_tolerance) count as inside, so touching outlines give a zero-area polygon,
 // removed later; an edge lying on both outlines keeps the clipped polygon's tag.
-// `on_line` is on_line_tolerance(origin, direction).
 template <class Input, class Buffer>
-void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, double on_line, Buffer& out) {
+void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Buffer& out) {
   out.clear();
   const std::size_t n = in.size();
   if (n == 0) return;
+  const double on_line = on_line_tolerance(origin, direction);
   const auto side = [&](const Vec2& x) {
     const double d = cross(direction, x - origin);
     return std::abs(d) <= on_line ? 0.0 : d;
@@ -88,10 +88,9 @@ void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, do
 // [lo, hi] (the bounding box of `in`) lies strictly left of the line, beyond the round-off band. Only the box
 // corner with the smallest side(x) is tested: side is monotone in each coordinate and so is its floating-point
 // evaluation (rounding is monotone), so side(vertex) ≥ side(corner) > tolerance for every vertex.
-// `on_line` is on_line_tolerance(origin, direction).
-bool box_left_of(const Vec2& lo, const Vec2& hi, const Vec2& origin, const Vec2& direction, double on_line) {
+bool box_left_of(const Vec2& lo, const Vec2& hi, const Vec2& origin, const Vec2& direction) {
   const Vec2 corner(direction.y() > 0.0 ? hi.x() : lo.x(), direction.x() > 0.0 ? lo.y() : hi.y());
-  return cross(direction, corner - origin) > on_line;
+  return cross(direction, corner - origin) > on_line_tolerance(origin, direction);
 }
 
 template <class Buffer>
@@ -130,9 +129,9 @@ Overlap finish(const Buffer& clipped) {
   return result;
 }
 
-// The measures of the tagged result in one pass: the fan sums of `finish` (area, centroid), the first-outline
-// normal sum and the dA/dt sum of overlap_area_rate, and the crossings, each accumulated in the order and with
-// the expressions used there (bit-identical results). Empty when the area is not positive.
+// The measures of the tagged result: the fan sums of `finish` (area, centroid), then in one pass over the edges
+// the first-outline normal sum, the dA/dt sum of overlap_area_rate and the crossings, each accumulated in the
+// order and with the expressions used there (bit-identical results). Empty when the area is not positive.
 template <class Buffer>
 OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const RigidMotion& second) {
   OverlapMeasures result;
@@ -140,7 +139,15 @@ OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const R
   if (n < 3) return result;
   const Vec2 o = clipped[0].point;
   double twice_area = 0.0;
-  Vec2 sum = Vec2::Zero(), normal = Vec2::Zero();
+  Vec2 sum = Vec2::Zero();
+  for (std::size_t i = 1; i + 1 < n; ++i) {  // fan of triangles (o, p_i, p_i+1)
+    const Vec2 p = clipped[i].point - o, q = clipped[i + 1].point - o;
+    const double c = cross(p, q);
+    twice_area += c;
+    sum += c * (p + q);
+  }
+  if (!(twice_area > 0.0)) return result;
+  Vec2 normal = Vec2::Zero();
   double rate = 0.0;
   bool incoming = clipped[n - 1].edge_on_second;
   for (std::size_t k = 0; k < n; ++k) {
@@ -152,19 +159,12 @@ OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const R
       ++result.crossing_count;
     }
     incoming = on_second;
-    if (k >= 1 && k + 1 < n) {  // fan triangle (o, p, q)
-      const Vec2 fp = p - o, fq = q - o;
-      const double c = cross(fp, fq);
-      twice_area += c;
-      sum += c * (fp + fq);
-    }
     const Vec2 d = q - p;
     const Vec2 outward(d.y(), -d.x());  // |outward| = edge length; outward for a CCW polygon
     if (!on_second) normal += outward;
     const Vec2 mid = 0.5 * (p + q);
     rate += outward.dot(on_second ? second.at(mid) : first.at(mid));
   }
-  if (!(twice_area > 0.0)) return OverlapMeasures{};
   result.area = 0.5 * twice_area;
   result.centroid = o + sum / (3.0 * twice_area);
   result.first_outline_normal = normal;
@@ -183,16 +183,25 @@ struct UntaggedView {
 };
 
 template <class Buffer>
-const Buffer& clip_by_polygon(const PreparedPolygon& a, const PreparedPolygon& b, Buffer& first, Buffer& second) {
+const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, Buffer& first, Buffer& second) {
   first.clear();
-  const std::size_t m = b.vertices.size();
-  if (a.vertices.empty()) return first;
-  Vec2 lo = a.lo, hi = a.hi;
-  const Vec2 towards_a = a.vertex_mean - b.vertex_mean;
+  const std::size_t n = a.size(), m = b.size();
+  if (n == 0) return first;
+  Vec2 lo = a[0], hi = a[0];
+  Vec2 towards_a = Vec2::Zero();
+  for (const Vec2& v : a) {
+    towards_a += v;
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  towards_a /= static_cast<double>(n);
+  Vec2 mean_b = Vec2::Zero();
+  for (const Vec2& v : b) mean_b += v;
+  towards_a -= mean_b / static_cast<double>(m);
   std::size_t start = 0;
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < m; ++j) {
-    const Vec2& d = b.edges[j];
+    const Vec2 d = b[j + 1 < m ? j + 1 : 0] - b[j];
     if (const double facing = d.y() * towards_a.x() - d.x() * towards_a.y(); facing > best) {
       best = facing;
       start = j;
@@ -203,61 +212,30 @@ const Buffer& clip_by_polygon(const PreparedPolygon& a, const PreparedPolygon& b
   // copy it unchanged): for a shallow contact only the one or two edges of b that cut a do any work.
   const Buffer* in = nullptr;
   Buffer* out = &first;
-  for (std::size_t k = 0, j = start; k < m; ++k, j = j + 1 < m ? j + 1 : 0) {
-    const Vec2& p = b.vertices[j];
-    const Vec2& direction = b.edges[j];
-    const double on_line = b.edge_tolerances[j];
-    if (box_left_of(lo, hi, p, direction, on_line)) continue;
-    if (in) clip_left_of(*in, p, direction, on_line, *out);
-    else clip_left_of(UntaggedView{a.vertices}, p, direction, on_line, *out);
+  for (std::size_t k = 0, j = start; k < m; ++k) {
+    const Vec2& p = b[j];
+    j = j + 1 < m ? j + 1 : 0;
+    const Vec2 direction = b[j] - p;
+    if (box_left_of(lo, hi, p, direction)) continue;
+    if (in) clip_left_of(*in, p, direction, *out);
+    else clip_left_of(UntaggedView{a}, p, direction, *out);
     in = out;
     out = out == &first ? &second : &first;
     if (in->empty()) return *in;
     bounding_box_of(*in, lo, hi);
   }
   if (in) return *in;
-  load(a.vertices, first);  // a lies inside b
+  load(a, first);  // a lies inside b
   return first;
 }
 
-// A polygon of at most kMaxVertices vertices prepared on the stack.
-struct StackPrepared {
-  std::array<Vec2, kMaxVertices> edges;
-  std::array<double, kMaxVertices> edge_tolerances;
-  PreparedPolygon polygon;
-  explicit StackPrepared(std::span<const Vec2> vertices) : polygon(prepare_polygon(vertices, edges, edge_tolerances)) {}
-};
-
 }  // namespace
-
-PreparedPolygon prepare_polygon(std::span<const Vec2> vertices, std::span<Vec2> edges,
-                                std::span<double> edge_tolerances) {
-  const std::size_t n = vertices.size();
-  if (edges.size() < n || edge_tolerances.size() < n)
-    throw std::length_error("prepare_polygon: edge buffers smaller than the vertex count");
-  PreparedPolygon prepared{vertices, edges.first(n), edge_tolerances.first(n)};
-  if (n == 0) return prepared;
-  prepared.lo = prepared.hi = vertices[0];
-  Vec2 sum = Vec2::Zero();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec2& v = vertices[k];
-    sum += v;
-    prepared.lo = prepared.lo.cwiseMin(v);
-    prepared.hi = prepared.hi.cwiseMax(v);
-    edges[k] = vertices[k + 1 < n ? k + 1 : 0] - v;
-    edge_tolerances[k] = on_line_tolerance(v, edges[k]);
-  }
-  sum /= static_cast<double>(n);
-  prepared.vertex_mean = sum;
-  return prepared;
-}
 
 Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b) {
   if (a.size() > kMaxVertices || b.size() > kMaxVertices)
     throw std::length_error("overlap_of: polygons with more than kMaxVertices vertices");
-  const StackPrepared prepared_a(a), prepared_b(b);
   FixedBuffer first, second;
-  return finish(clip_by_polygon(prepared_a.polygon, prepared_b.polygon, first, second));
+  return finish(clip_by_polygon(a, b, first, second));
 }
 
 Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {
@@ -265,22 +243,13 @@ Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_l
     throw std::length_error("half_plane_overlap: polygon with more than kMaxVertices vertices");
   FixedBuffer clipped;
   // The inner side (x − p)·n ≤ 0 is the left of the direction perp(n): cross(perp(n), x − p) = −n·(x − p).
-  const Vec2 direction = perp(outward_normal);
-  clip_left_of(UntaggedView{polygon}, point_on_line, direction, on_line_tolerance(point_on_line, direction), clipped);
+  clip_left_of(UntaggedView{polygon}, point_on_line, perp(outward_normal), clipped);
   return finish(clipped);
 }
 
 OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> b, const RigidMotion& first,
                                  const RigidMotion& second) {
   if (a.size() > kMaxVertices || b.size() > kMaxVertices)
-    throw std::length_error("overlap_measures: polygons with more than kMaxVertices vertices");
-  const StackPrepared prepared_a(a), prepared_b(b);
-  return overlap_measures(prepared_a.polygon, prepared_b.polygon, first, second);
-}
-
-OverlapMeasures overlap_measures(const PreparedPolygon& a, const PreparedPolygon& b, const RigidMotion& first,
-                                 const RigidMotion& second) {
-  if (a.vertices.size() > kMaxVertices || b.vertices.size() > kMaxVertices)
     throw std::length_error("overlap_measures: polygons with more than kMaxVertices vertices");
   FixedBuffer buffer_1, buffer_2;
   return measure(clip_by_polygon(a, b, buffer_1, buffer_2), first, second);
@@ -292,8 +261,7 @@ OverlapMeasures half_plane_overlap_measures(std::span<const Vec2> polygon, const
   if (polygon.size() > kMaxVertices)
     throw std::length_error("half_plane_overlap_measures: polygon with more than kMaxVertices vertices");
   FixedBuffer clipped;
-  const Vec2 direction = perp(outward_normal);
-  clip_left_of(UntaggedView{polygon}, point_on_line, direction, on_line_tolerance(point_on_line, direction), clipped);
+  clip_left_of(UntaggedView{polygon}, point_on_line, perp(outward_normal), clipped);
   return measure(clipped, first, second);
 }
 
@@ -314,8 +282,7 @@ double overlap_area_rate(const Overlap& overlap, const RigidMotion& first, const
 Polygon clip_half_plane(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {
   std::vector<TaggedVertex> work, spare;
   load(polygon, work);
-  const Vec2 direction = perp(outward_normal);
-  clip_left_of(work, point_on_line, direction, on_line_tolerance(point_on_line, direction), spare);
+  clip_left_of(work, point_on_line, perp(outward_normal), spare);
   Polygon out;
   if (spare.size() < 3) return out;
   for (const TaggedVertex& v : spare) out.push_back(v.point);
@@ -324,15 +291,11 @@ Polygon clip_half_plane(std::span<const Vec2> polygon, const Vec2& point_on_line
 }
 
 Polygon convex_intersection(std::span<const Vec2> a, std::span<const Vec2> b) {
-  std::vector<Vec2> edges_a(a.size()), edges_b(b.size());
-  std::vector<double> tolerances_a(a.size()), tolerances_b(b.size());
-  const PreparedPolygon prepared_a = prepare_polygon(a, edges_a, tolerances_a);
-  const PreparedPolygon prepared_b = prepare_polygon(b, edges_b, tolerances_b);
   std::vector<TaggedVertex> first, second;
   first.reserve(a.size() + b.size());
   second.reserve(a.size() + b.size());
   Polygon out;
-  for (const TaggedVertex& v : clip_by_polygon(prepared_a, prepared_b, first, second)) out.push_back(v.point);
+  for (const TaggedVertex& v : clip_by_polygon(a, b, first, second)) out.push_back(v.point);
   if (out.size() < 3 || !(signed_area(out) > 0.0)) out.clear();
   return out;
 }

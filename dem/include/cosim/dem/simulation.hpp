@@ -110,8 +110,6 @@ class Simulation {
   void check_state() const;
   /// After a blow-up: min(dt/4, the stable-step bound with safety 0.05).
   double suggested_dt() const;
-  /// The world outline of particle i with its edges, tolerances, box and vertex mean (update_world_outlines).
-  geometry::PreparedPolygon prepared_outline(std::int32_t i) const;
   std::span<const Vec2> outline(std::int32_t i) const {
     return {world_.data() + offset_[i], static_cast<std::size_t>(offset_[i + 1] - offset_[i])};
   }
@@ -135,10 +133,7 @@ class Simulation {
   std::vector<double> angle_, angular_velocity_;
   std::vector<Vec2> world_;             ///< world outlines, particle i owns [offset_[i], offset_[i+1])
   std::vector<std::int32_t> offset_;
-  std::vector<Vec2> world_edges_;       ///< edge vectors of the world outlines (same offsets)
-  std::vector<double> edge_tolerances_; ///< the clipper's round-off band on each edge line (same offsets)
   std::vector<Vec2> box_lo_, box_hi_;   ///< axis-aligned bounding boxes of the world outlines
-  std::vector<Vec2> vertex_mean_;       ///< vertex means of the world outlines
   std::vector<Vec2> force_;
   std::vector<double> torque_;
   std::vector<Vec2> external_force_;

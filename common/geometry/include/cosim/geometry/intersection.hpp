@@ -14,8 +14,10 @@
 namespace cosim::geometry {
 
 /// Largest vertex count of a polygon passed to the allocation-free kernels (`overlap_of`,
-/// `half_plane_overlap`); the std::vector API has no limit.
-inline constexpr std::size_t kMaxVertices = 32;
+/// `half_plane_overlap`, `overlap_measures`); the std::vector API has no limit. 64 (issue #5's settling disk is a
+/// 64-gon): the buffers are never touched beyond the vertices in use, and a DEM step costs the same instructions
+/// and time as with 32 (docs/performance.md, DEM section).
+inline constexpr std::size_t kMaxVertices = 64;
 /// A polygon of at most 2·kMaxVertices vertices (an overlap of two kMaxVertices-gons) stored inline.
 using SmallPolygon = boost::container::static_vector<Vec2, 2 * kMaxVertices>;
 
@@ -70,20 +72,6 @@ struct OverlapMeasures {
   bool empty() const { return !(area > 0.0); }
 };
 
-/// A convex CCW polygon with what the overlap kernel derives from it before clipping. A polygon tested against
-/// several others (a DEM particle against its neighbours) is prepared once (per step) instead of once per pair.
-/// The spans point into the caller's storage.
-struct PreparedPolygon {
-  std::span<const Vec2> vertices;
-  std::span<const Vec2> edges;             ///< edges[k] = vertices[k + 1] − vertices[k] (cyclic), m
-  std::span<const double> edge_tolerances; ///< the clipper's round-off band of the side test on each edge's line
-  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  ///< bounding box, m
-  Vec2 vertex_mean = Vec2::Zero();         ///< (Σ vertices)/n, m (picks the first clipping edge)
-};
-/// Fills `edges` and `edge_tolerances` (at least vertices.size() long each; std::length_error otherwise) and
-/// returns the view of `vertices` on them.
-PreparedPolygon prepare_polygon(std::span<const Vec2> vertices, std::span<Vec2> edges, std::span<double> edge_tolerances);
-
 /// Overlap of two convex CCW polygons, each with at most kMaxVertices vertices. No heap allocation.
 Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b);
 /// Overlap of a convex CCW polygon (≤ kMaxVertices vertices) with the half plane
@@ -93,9 +81,6 @@ Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_l
 
 /// overlap_of(a, b) reduced to its measures, with dA/dt for a moving with `first` and b with `second`.
 OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> b, const RigidMotion& first,
-                                 const RigidMotion& second);
-/// The same on prepared polygons (the DEM hot path). Bit-identical to the span form.
-OverlapMeasures overlap_measures(const PreparedPolygon& a, const PreparedPolygon& b, const RigidMotion& first,
                                  const RigidMotion& second);
 /// half_plane_overlap reduced to its measures; the half plane (a wall) is the second body and moves with `second`.
 OverlapMeasures half_plane_overlap_measures(std::span<const Vec2> polygon, const Vec2& point_on_line,
