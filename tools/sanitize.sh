@@ -61,11 +61,9 @@ if [ "$fuzz" -eq 1 ]; then
     log="$findings/$name.log"
     extra=()
     if [ "$name" = fuzz_run_file ]; then
-      # Open findings 2 and 5 of docs/reliability.md (a leak, and a 3.2 GB allocation for a corrupted string
-      # length, both inside libhdf5's read path): until they are fixed, only the corpus replay (CTest
-      # fuzz_run_file_corpus) runs in CI; fuzz it by hand with -detect_leaks=0 -malloc_limit_mb=512.
-      echo "sanitize: $name skipped: open findings 2 and 5 of docs/reliability.md"
-      continue
+      # Open finding 2 of docs/reliability.md (a leak of ~9 kB inside libhdf5 on some damaged files): this harness
+      # runs without leak detection until it is located. Finding 5 (a 3.2 GB vlen allocation) is fixed.
+      extra=(-detect_leaks=0)
     fi
     echo "sanitize: $name for ${fuzz_seconds} s"
     if ! "$harness" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" \
