@@ -5,12 +5,12 @@
 // = 8.770e-4 m/s, Re = 4.4e-3. Within 2 % (the tolerance).
 //
 // Through the coupler with the real DEM and FEM fluid, coupling.scheme: implicit. The explicit staggered scheme
-// is unstable here (added mass and drag over the step exceed the particle's mass: docs/coupling.md). The DEM
-// takes at most 32 vertices, not the 64: the disk is the 32-gon of the circle's area (circumradius
-// a·(2π/(32·sin(2π/32)))^½), so the weight is the disk's; the drag of that polygon differs from the circle's by
-// O(n⁻²). Terminal: the steady state of the channel is reached after a few ρ·(2h)²/(π²·μ) = 0.04 s.
-// Resolution (fluid.mesh_size; the 32-gon's edges of 0.49 mm refine the mesh at the core anyway): 4 mm gives
-// +0.38 %, 2 mm +0.30 %, measured at t = 0.2 s with Δt = 0.01 s; the test uses 4 mm (≈ 8 s).
+// is unstable here (added mass and drag over the step exceed the particle's mass: docs/coupling.md). The disk
+// is the 64-gon (the DEM's cap, geometry::kMaxVertices, is 64 since b86a743), of the circle's area
+// (circumradius a·(2π/(64·sin(2π/64)))^½), so the weight is the disk's; the drag of that polygon differs from the
+// circle's by O(n⁻²). Terminal: the steady state of the channel is reached after a few ρ·(2h)²/(π²·μ) = 0.04 s.
+// Resolution (fluid.mesh_size; the polygon's edges of 0.25 mm refine the mesh at the core anyway): with the
+// 32-gon 4 mm gave +0.38 %, 2 mm +0.30 %, at t = 0.2 s with Δt = 0.01 s; the test uses 4 mm.
 #include "coupler_harness.hpp"
 
 #include "cosim/output/run_file.hpp"
@@ -27,7 +27,7 @@ namespace cosim::coupler::testing {
 namespace {
 
 constexpr double kA = 2.5e-3, kRhoS = 1100, kRhoF = 1000, kMu = 1.0, kG = 9.81, kHatF = 21.9635;
-constexpr int kCorners = 32;
+constexpr int kCorners = 64;
 
 std::string settling_disk(double dt, double end, double mesh_size, double output_interval) {
   const double pi = std::numbers::pi;
