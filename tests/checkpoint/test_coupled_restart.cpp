@@ -53,9 +53,9 @@ void expect_same_rows(const fs::path& whole_path, const fs::path& part_path, std
 }
 
 /// The default packing (60 settled polygons, friction, a 1 ms floor pulse at 5 ms written every step) immersed
-/// in the drag-law fluid, 4 DEM steps per fluid solve.
+/// in the drag-law fluid, 4 DEM steps per fluid solve, to 12 ms (164 steps).
 std::string drag_law_scenario(const std::string& scheme) {
-  return "time:      {end: 0.02}\n"
+  return "time:      {end: 0.012}\n"
          "box:       {width: 0.03, height: 0.2}\n"
          "gravity:   [0.0, -9.81]\n"
          "material:  {density: 5000, young: 1.0e6, damping: 1.5, friction: 0.3, tangential_ratio: 0.285714}\n"
@@ -66,10 +66,11 @@ std::string drag_law_scenario(const std::string& scheme) {
          "coupling:  {fluid_solver: drag-law, drag_coefficient: 2.0, every: 4, forces: extrapolate, scheme: " + scheme + "}\n";
 }
 
-/// Two polygons thrown through a FEM fluid (a square spinning at 3 rad/s): 40 DEM steps, 8 fluid steps of
-/// 0.5 ms on a coarse mesh, factorization reuse on (the fluid's GMRES reuses its last factorization from the
-/// third step on, so the checkpoint after 4 fluid steps holds a live, reused factorization).
-const std::string kFemScenario = R"(time: {end: 4.0e-3, dt: 1.0e-4}
+/// Two polygons thrown through a FEM fluid (a square spinning at 3 rad/s): 30 DEM steps, 6 fluid steps of
+/// 0.5 ms on a coarse mesh, factorization reuse on (the fluid factors in steps 1 and 2 — BDF1, then BDF2's new
+/// mass coefficient — and its GMRES reuses that factorization from step 3 on, so the checkpoint after 3 fluid
+/// steps holds a live, reused factorization).
+const std::string kFemScenario = R"(time: {end: 3.0e-3, dt: 1.0e-4}
 box: {width: 0.05, height: 0.05}
 gravity: [0.0, -9.81]
 material: {density: 2000, young: 1.0e6}
@@ -102,7 +103,9 @@ void stop_and_restart(const fs::path& dir, int stop_steps) {
   ASSERT_EQ(coupler("run s.yaml --restart stop.h5 --out second.h5 --log-level warn", dir), 0) << read_text(dir / "stderr.txt");
   const std::int64_t end = last_step(dir / "whole.h5");
   EXPECT_EQ(last_step(dir / "second.h5"), end);
-  expect_same_rows(dir / "whole.h5", dir / "first.h5", 0, stop);
+  // The stopped run ends with a frame at its last step even where the schedule has none (as `dem run`): its rows
+  // before that step are compared.
+  expect_same_rows(dir / "whole.h5", dir / "first.h5", 0, stop - 1);
   expect_same_rows(dir / "whole.h5", dir / "second.h5", stop + 1, end);
   const std::vector<std::int64_t> steps = H5File::open_read(dir / "second.h5").read_int64s("/series/step");
   EXPECT_GT(steps.front(), stop);  // nothing at or before the checkpoint's step in the continuation
@@ -130,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(Schemes, CoupledRestartDragLaw, ::testing::Values("expl
 TEST(CoupledRestartFem, RunStoppedAtACheckpointAndRestartedWritesTheUninterruptedRowsBitForBit) {
   const fs::path dir = fresh_dir("fem");
   write(dir / "s.yaml", kFemScenario);
-  stop_and_restart(dir, 20);  // after 4 of the 8 fluid steps
+  stop_and_restart(dir, 15);  // after 3 of the 6 fluid steps
   const H5File checkpoint = cosim::output::open_checkpoint(dir / "stop.h5");
   EXPECT_TRUE(checkpoint.exists("/fluid/u_nm1"));
   EXPECT_EQ(checkpoint.int64_attribute("/fluid", "factorization_stale"), 0);  // a factorization to reuse
