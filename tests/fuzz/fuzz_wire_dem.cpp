@@ -9,6 +9,7 @@
 #include "cosim/scenario/loader.hpp"
 #include "cosim/wire/codec.hpp"
 #include "cosim/wire/errors.hpp"
+#include "solver_receiver.hpp"
 
 #include <cstdint>
 #include <string_view>
@@ -57,19 +58,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  wire::Message message;
-  try {
-    message = wire::decode(std::string_view(reinterpret_cast<const char*>(data), size), "coupler");
-  } catch (const wire::WireError&) {
-    return 0;
-  }
-  if (const auto* hello = std::get_if<wire::Hello>(&message)) {
-    try {
-      (void)scenario::parse_scenario(hello->scenario_yaml, hello->scenario_name);
-    } catch (const scenario::ScenarioError&) {
-    }
-  } else if (const auto* request = std::get_if<wire::StepRequest>(&message)) {
-    apply(*request);
-  }
-  return 0;
+  return fuzzing::receive_as_solver(data, size, [](const wire::Message& message) {
+    if (const auto* request = std::get_if<wire::StepRequest>(&message)) apply(*request);
+  });
 }
