@@ -92,6 +92,12 @@ int main(int argc, char** argv) {
   write(coupler, "fluid_frame", wire::testing::sample_fluid_frame());
   write(coupler, "error", wire::ErrorReport{"Newton did not converge", true, 3});
   write(coupler, "shutdown", wire::Shutdown{"acknowledged"});
+  // Coupled checkpoints: the coupler asks each solver to write (or restore) its part; the solver acknowledges.
+  for (const auto& folder : {dem, fluid}) {
+    write(folder, "checkpoint_request", wire::CheckpointRequest{"/tmp/run/ckpt.h5.tmp", false, 0});
+    write(folder, "checkpoint_restore", wire::CheckpointRequest{"/tmp/run/ckpt.h5", true, 108});
+  }
+  write(coupler, "checkpoint_done", wire::CheckpointDone{"/tmp/run/ckpt.h5.tmp", 7.9e-3});
 
   // Every message type, to every receiver (the ones it does not accept are rejected after decoding).
   int k = 0;
