@@ -61,9 +61,12 @@ if [ "$fuzz" -eq 1 ]; then
     log="$findings/$name.log"
     extra=()
     if [ "$name" = fuzz_run_file ]; then
-      # Open finding 2 of docs/reliability.md (a leak of ~9 kB inside libhdf5 on some damaged files): this harness
-      # runs without leak detection until it is located. Finding 5 (a 3.2 GB vlen allocation) is fixed.
-      extra=(-detect_leaks=0)
+      # Open findings 2 and 6 of docs/reliability.md are inside libhdf5 (a ~9 kB leak; a 2^63-byte malloc in
+      # H5C_protect on a damaged metadata entry, which ASan aborts on where a plain malloc returns NULL and the
+      # reader reports the damaged file). Until they are handled, CI only replays this harness's corpus (the
+      # fuzz_run_file_corpus test of the suite above); the timed run is a manual step (docs/reliability.md).
+      echo "sanitize: $name: corpus replay only (open libhdf5 findings 2 and 6)"
+      continue
     fi
     echo "sanitize: $name for ${fuzz_seconds} s"
     if ! "$harness" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" \
