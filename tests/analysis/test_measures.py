@@ -150,6 +150,13 @@ class EveryStepSpan(unittest.TestCase):
         self.assertAlmostEqual(scaled[-1], 1.0 / 1.8, places=14)
 
 
+    def test_change_against_the_start(self):
+        t = np.linspace(0.0, 1.0, 11)
+        y = 2.0 - t
+        change = measures.relative_change_at(t, y, [0.0, 0.25, 1.0])  # rows t = 0, 0.2, 1.0
+        np.testing.assert_allclose(change, [0.0, 1.8 / 2.0 - 1.0, 1.0 / 2.0 - 1.0], rtol=0, atol=1e-15)
+
+
 class PowerLaw(unittest.TestCase):
     def test_exact_power_law(self):
         mu = np.array([0.0, 0.01, 0.05, 0.1, 0.2, 0.3])

@@ -17,6 +17,13 @@ def scaled_centre_of_mass(com_y: np.ndarray, time: np.ndarray | None = None,
     return com_y / com_y[i]
 
 
+def relative_change_at(time: np.ndarray, y: np.ndarray, at) -> np.ndarray:
+    """y(t)/y(0) − 1 at each time of `at`, y(t) taken at the last row not after t (no interpolation): the
+    centre of mass's change against the start of the run, e.g. before each pulse of a tapping run."""
+    i = np.maximum(np.searchsorted(time, np.asarray(at, dtype=float), side="right") - 1, 0)
+    return y[i] / y[0] - 1.0
+
+
 def every_step_span(frame_time: np.ndarray, t: float) -> tuple[float, float] | None:
     """The interval of consecutive frames around time t written at the smallest frame spacing (every step of
     an output.window), or None when t lies outside it. Frame spacings within 1 % of the smallest count as one."""

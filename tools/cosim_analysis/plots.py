@@ -27,6 +27,20 @@ def centre_of_mass(curves: dict, path, zoom_after: float | None = None):
     plt.close(fig)
 
 
+def centre_of_mass_change(curves: dict, path):
+    """Centre of mass against the start of each run, y(t)/y(0) − 1, one curve per run."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for label, (t, dy) in curves.items():
+        ax.plot(t, dy, label=label, lw=1)
+    ax.axhline(0.0, color="0.6", lw=0.5)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("centre of mass y(t)/y(0) − 1")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
 def shock_front(fronts: dict, path, arrivals: dict | None = None):
     """Fig. 8: height of the most displaced particle per step, with the fitted front over the heights it was fitted
     to; beside it (when given) the arrival time of the disturbance at each particle's height."""
