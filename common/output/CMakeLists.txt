@@ -11,6 +11,7 @@ add_library(cosim_output
   src/checkpoint_file.cpp
   src/checkpoint_group_reader.cpp
   src/stop_signals.cpp
+  src/foreign_file_guard.cpp
 )
 add_library(cosim::output ALIAS cosim_output)
 target_include_directories(cosim_output PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

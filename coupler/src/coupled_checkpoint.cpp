@@ -4,6 +4,7 @@
 
 #include "cosim/output/checkpoint_file.hpp"
 #include "cosim/output/checkpoint_group_reader.hpp"
+#include "cosim/output/foreign_file_guard.hpp"
 
 #include <cmath>
 
@@ -116,7 +117,9 @@ void write_coupled_checkpoint(const std::filesystem::path& path, CoupledRun& run
   output::commit_checkpoint(temporary, target);
 }
 
-CouplerCheckpoint read_coupler_checkpoint(const std::filesystem::path& path) {
+namespace {
+
+CouplerCheckpoint read_coupler_checkpoint_in_process(const std::filesystem::path& path) {
   const output::H5File file = output::open_checkpoint(path);
   const std::string program = output::checkpoint_program(file);
   if (program != kProgram)
@@ -164,6 +167,14 @@ CouplerCheckpoint read_coupler_checkpoint(const std::filesystem::path& path) {
   s.schedule_latest = read_sample(file, "schedule_latest");
   c.scenario_yaml = file.read_string_dataset("/scenario");
   return c;
+}
+
+}  // namespace
+
+CouplerCheckpoint read_coupler_checkpoint(const std::filesystem::path& path) {
+  // A user-supplied file: read first in a child, so that a libhdf5 crash on a damaged file is an error naming it.
+  output::read_in_child_first(path, [&] { (void)read_coupler_checkpoint_in_process(path); });
+  return read_coupler_checkpoint_in_process(path);
 }
 
 // ---- CoupledRun's side ---------------------------------------------------------------------------------------

@@ -118,7 +118,8 @@ std::string default_fluid_program(const scenario::Scenario& s) {
 
 std::string where(const CoupledRun& run) {
   char text[96];
-  std::snprintf(text, sizeof text, "step %llu (t = %.6g s)", static_cast<unsigned long long>(run.step()), run.time());
+  // DEM steps taken, the counter the DEM's own diagnoses use too (a blow-up "at step N+j" of the request after step N).
+  std::snprintf(text, sizeof text, "DEM step %llu (t = %.6g s)", static_cast<unsigned long long>(run.step()), run.time());
   return text;
 }
 
@@ -221,7 +222,7 @@ int run(const RunCommand& command) {
   } catch (const StopRequested& e) {
     spdlog::warn("{} at {}: stopping the solvers; the output keeps every finished frame", e.what(),
                  run ? where(*run) : std::string("start-up"));
-    exit_code = kExitInterrupted;
+    exit_code = output::exit_code_for_signal(e.signal_number());  // 130 for SIGINT, 143 for SIGTERM
     if (run && command.checkpoint) {
       try {  // between two coupled steps (signals are taken only there when checkpointing)
         write_coupled_checkpoint(*command.checkpoint, *run, *recorder, scenario.resolved_yaml);

@@ -26,9 +26,18 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <string>
 
 namespace cosim::dem::app {
 namespace {
+
+/// A time in s for a message, 6 significant digits (as the Simulation's own diagnosis writes it).
+std::string seconds(double t) {
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
 
 std::vector<wire::WallVelocity> walls_of(const WallVelocities& w) {
   return {{wire::Wall::bottom, w.floor}, {wire::Wall::left, w.left}, {wire::Wall::right, w.right},
@@ -48,6 +57,7 @@ class DemServer final : public wire::SolverBackend {
   Started start(const wire::Hello& hello) override {
     const auto s = scenario::parse_scenario(hello.scenario_yaml, hello.scenario_name);
     // As `dem run` does (dem/src/commands.cpp): a prepared packing's contact memory and history continue.
+    check_particle_source(s);  // a damaged particles.from that crashes libhdf5 is an error naming it
     auto particles = particles_from(s);
     const std::optional<SimulationState> prepared = prepared_state(s);
     if (prepared) adopt_prepared_particles(particles, *prepared);
@@ -102,20 +112,15 @@ class DemServer final : public wire::SolverBackend {
       start_state_ = sim_->state();
     }
     last_step_ = request.step;
-    for (std::uint32_t m = 0; m < request.substeps; ++m) {
-      if (!request.loads.empty()) {
-        const double s = m * sim_->dt();  // the m-th step (from 0) applies loads + s·slopes
-        for (std::size_t i = 0; i < forces_.size(); ++i) {
-          forces_[i] = request.loads[i].force;
-          torques_[i] = request.loads[i].torque;
-          if (!request.load_slopes.empty()) {
-            forces_[i] += s * request.load_slopes[i].force;
-            torques_[i] += s * request.load_slopes[i].torque;
-          }
-        }
-        sim_->set_external_loads(forces_, torques_);
-      }
-      sim_->step();  // BlowUpError names the step, particle and a smaller dt: it reaches the coupler as an Error
+    try {
+      take_steps(request);
+    } catch (const BlowUpError& e) {
+      // One counter in the diagnosis (sub-cycling): DEM steps, as both the coupler (its step N: N DEM steps taken)
+      // and the Simulation (step_count) count them; the request after DEM step N takes steps N+1 ... N+k.
+      throw BlowUpError("the request for DEM steps " + std::to_string(request.step + 1) + " to " +
+                            std::to_string(request.step + request.substeps) + " (t = " + seconds(request.time) +
+                            " to " + seconds(request.time + request.substeps * sim_->dt()) + " s) failed: " + e.what(),
+                        e.step(), e.particle(), e.suggested_dt());
     }
     wire::StepReply reply;
     reply.step = request.step;
@@ -136,7 +141,7 @@ class DemServer final : public wire::SolverBackend {
     }
     SimulationState state;
     try {
-      state = read_state(output::open_checkpoint(request.path), kGroup);
+      state = read_checkpoint_state(request.path, kGroup);
     } catch (const output::OutputError& e) {
       throw wire::InvalidRequest(e.what());
     }
@@ -153,6 +158,25 @@ class DemServer final : public wire::SolverBackend {
   }
 
  private:
+  /// The request's Gear steps, the m-th (from 0) with the loads + m·dt·slopes.
+  void take_steps(const wire::StepRequest& request) {
+    for (std::uint32_t m = 0; m < request.substeps; ++m) {
+      if (!request.loads.empty()) {
+        const double s = m * sim_->dt();  // the m-th step (from 0) applies loads + s·slopes
+        for (std::size_t i = 0; i < forces_.size(); ++i) {
+          forces_[i] = request.loads[i].force;
+          torques_[i] = request.loads[i].torque;
+          if (!request.load_slopes.empty()) {
+            forces_[i] += s * request.load_slopes[i].force;
+            torques_[i] += s * request.load_slopes[i].torque;
+          }
+        }
+        sim_->set_external_loads(forces_, torques_);
+      }
+      sim_->step();  // BlowUpError names the step, particle and a smaller dt: it reaches the coupler as an Error
+    }
+  }
+
   static constexpr const char* kGroup = "/dem";  ///< this solver's group in a coupled checkpoint
   std::optional<Simulation> sim_;
   double end_time_ = 0.0;                     ///< s, the scenario's time.end

@@ -1,6 +1,8 @@
 // dem::SimulationState in HDF5 and the `dem run` checkpoint (checkpoint.hpp).
 #include "cosim/dem/checkpoint.hpp"
 
+#include "cosim/output/foreign_file_guard.hpp"
+
 #include "cosim/output/checkpoint_file.hpp"
 #include "cosim/output/checkpoint_group_reader.hpp"
 
@@ -152,7 +154,9 @@ void write_dem_checkpoint(const std::filesystem::path& path, const DemCheckpoint
   });
 }
 
-DemCheckpoint read_dem_checkpoint(const std::filesystem::path& path) {
+namespace {
+
+DemCheckpoint read_dem_checkpoint_in_process(const std::filesystem::path& path) {
   const output::H5File file = output::open_checkpoint(path);
   const std::string program = output::checkpoint_program(file);
   if (program != "dem run")
@@ -165,6 +169,20 @@ DemCheckpoint read_dem_checkpoint(const std::filesystem::path& path) {
   c.phase.last_recorded = file.int64_attribute("/output", "last_recorded");
   c.scenario_yaml = file.read_string_dataset("/scenario");
   return c;
+}
+
+}  // namespace
+
+DemCheckpoint read_dem_checkpoint(const std::filesystem::path& path) {
+  // A user-supplied file: read first in a child, so that a libhdf5 crash on a damaged file is an error naming it.
+  output::read_in_child_first(path, [&] { (void)read_dem_checkpoint_in_process(path); });
+  return read_dem_checkpoint_in_process(path);
+}
+
+SimulationState read_checkpoint_state(const std::filesystem::path& path, std::string_view group) {
+  const auto read = [&] { return read_state(output::open_checkpoint(path), group); };
+  output::read_in_child_first(path, [&] { (void)read(); });
+  return read();
 }
 
 }  // namespace cosim::dem

@@ -1,6 +1,9 @@
 // Prepared packings with their contact memory (checkpoint.hpp: prepared_state, continue_prepared).
 #include "cosim/dem/checkpoint.hpp"
 
+#include "cosim/dem/from_scenario.hpp"
+#include "cosim/output/foreign_file_guard.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -39,6 +42,15 @@ std::optional<SimulationState> prepared_state(const scenario::Scenario& scenario
     throw output::OutputError(from->from.string() + ": " + std::string(kPreparedStateGroup) + " is of step " +
                               std::to_string(state.step_count) + ", the last frame of step " + std::to_string(steps.back()));
   return state;
+}
+
+void check_particle_source(const scenario::Scenario& scenario) {
+  const auto* from = std::get_if<scenario::FromFile>(&scenario.particles);
+  if (!from) return;
+  output::read_in_child_first(from->from, [&] {
+    (void)particles_from(scenario);
+    (void)prepared_state(scenario);
+  });
 }
 
 bool adopt_prepared_particles(std::vector<Particle>& particles, const SimulationState& prepared) {

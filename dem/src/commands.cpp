@@ -33,6 +33,7 @@ Prepared load(const CommandOptions& options) {
   Prepared p;
   p.scenario = scenario::load_scenario(options.scenario, options.overrides);
   p.parameters = parameters_from(p.scenario);
+  check_particle_source(p.scenario);  // a damaged particles.from that crashes libhdf5 is an error naming it
   p.particles = particles_from(p.scenario);
   p.output = options.out ? *options.out : p.scenario.output.file;
   return p;

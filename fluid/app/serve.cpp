@@ -14,6 +14,7 @@
 #include "cosim/fluid/pore_flow_scenario.hpp"
 #include "cosim/fluid/pore_flow_state.hpp"
 #include "cosim/output/checkpoint_file.hpp"
+#include "cosim/output/foreign_file_guard.hpp"
 #include "cosim/scenario/loader.hpp"
 #include "cosim/version.hpp"
 #include "cosim/wire/solver_server.hpp"
@@ -132,7 +133,9 @@ class PoreFlowServer final : public wire::SolverBackend {
       return {request.path, flow_->time()};
     }
     try {
-      flow_->restore(read_state(output::open_checkpoint(request.path), "/fluid"));  // refused: nothing changes
+      const auto read = [&] { return read_state(output::open_checkpoint(request.path), "/fluid"); };
+      output::read_in_child_first(request.path, [&] { (void)read(); });  // a libhdf5 crash: an error naming the file
+      flow_->restore(read());  // refused: nothing changes
     } catch (const std::exception& e) {  // OutputError (file), std::invalid_argument (not this pore space)
       throw wire::InvalidRequest(e.what());
     }

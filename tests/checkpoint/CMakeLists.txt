@@ -9,18 +9,18 @@ cosim_add_test(NAME test_checkpoint_fluid_state
   LIBS cosim::fluid cosim::output
   LABELS unit TIMEOUT 120)
 cosim_add_test(NAME test_checkpoint_dem_restart
-  SOURCES test_dem_restart.cpp
+  SOURCES test_dem_restart.cpp test_support.cpp
   LIBS cosim::output
   LABELS system TIMEOUT 300)
 add_dependencies(test_checkpoint_dem_restart dem)
 cosim_add_test(NAME test_checkpoint_prepared_springs
-  SOURCES test_prepared_springs.cpp
+  SOURCES test_prepared_springs.cpp test_support.cpp
   LIBS cosim::output
   LABELS system TIMEOUT 120)
 add_dependencies(test_checkpoint_prepared_springs dem)
 # Coupled checkpoints (coupler run --checkpoint / --restart) with the drag-law and the FEM fluid, a killed fluid.
 cosim_add_test(NAME test_checkpoint_coupled_restart
-  SOURCES test_coupled_restart.cpp coupled_run_files.cpp
+  SOURCES test_coupled_restart.cpp test_support.cpp
   LIBS cosim::output
   LABELS system TIMEOUT 240)
 add_dependencies(test_checkpoint_coupled_restart coupler dem fluid drag_fluid)

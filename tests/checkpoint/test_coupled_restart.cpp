@@ -1,16 +1,17 @@
 // `coupler run --checkpoint` and `coupler run --restart` end to end (docs/reliability.md, "Coupled checkpoints"):
 // a coupled run stopped at a checkpoint and restarted writes, bit for bit, the rows the uninterrupted run writes
 // after the checkpoint's step — with the drag-law fluid (explicit extrapolated loads, and implicit Aitken
-// sub-iterations) and with the FEM fluid (factorization reuse on, as `fluid serve` runs it); a fluid solver
-// killed with SIGKILL is named, the output stays readable, and --restart from the last periodic checkpoint
+// sub-iterations) and with the FEM fluid (factorization reuse on, as `fluid serve` runs it); a solver (the DEM or
+// the fluid) killed with SIGKILL is named, the output stays readable, and --restart from the last periodic checkpoint
 // finishes the run with the uninterrupted run's rows; bad checkpoints are refused by name before any output.
-#include "coupled_run_files.hpp"
+#include "test_support.hpp"
 
 #include "cosim/output/checkpoint_file.hpp"
 #include "cosim/output/run_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -206,39 +207,94 @@ TEST(CoupledRestartFault, SigintWritesACheckpointExits130AndTheRestartMatchesThe
   fs::remove_all(dir);
 }
 
-// SIGKILL of the fluid solver in the middle of a run with periodic checkpoints.
-TEST(CoupledRestartFault, KilledFluidIsNamedTheOutputIsReadableAndTheRestartFinishesTheRun) {
-  const fs::path dir = fresh_dir("kill");
+/// The pid of `solver` ("dem", "fluid") from the coupler's log line "<solver>: started ... (pid N)"; 0 if absent.
+pid_t solver_pid(const std::string& log, const std::string& solver) {
+  const std::regex started(solver + ": started .* \\(pid ([0-9]+)\\)");
+  std::smatch m;
+  return std::regex_search(log, m, started) ? static_cast<pid_t>(std::stol(m[1])) : 0;
+}
+
+/// Whether `pid` has ended (no such process, or a zombie waiting for init to reap it).
+bool process_gone(pid_t pid) {
+  if (::kill(pid, 0) != 0) return errno == ESRCH;
+  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z';
+}
+
+/// SIGKILL of one solver in the middle of a run with periodic checkpoints, once a checkpoint past step 40 is on
+/// disk: the coupler exits 1 naming that solver and the signal; the run file reads to its last frame, all finite;
+/// --restart from the last checkpoint gives, with the killed run's rows, the uninterrupted run's rows.
+void kill_solver_then_restart(const std::string& solver) {
+  const fs::path dir = fresh_dir("kill_" + solver);
   write(dir / "s.yaml", drag_law_scenario("explicit"));
   const std::string err_path = (dir / "killed_stderr.txt").string();
   const pid_t pid = spawn_long_coupler(dir, dir / "killed.h5", dir / "last.h5", {"--checkpoint-every", "0.002"}, err_path);
-  // The fluid's pid from the coupler's log; wait for the second checkpoint, so one is on disk mid-run.
-  const std::regex started("fluid: started .* \\(pid ([0-9]+)\\)");
-  pid_t fluid = 0;
+  pid_t victim = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline) {
-    std::smatch m;
-    const std::string log = read_text(err_path);
-    if (!fluid && std::regex_search(log, m, started)) fluid = static_cast<pid_t>(std::stol(m[1]));
-    if (fluid && fs::exists(dir / "last.h5") && checkpoint_step(dir / "last.h5") > 40) break;
+    if (!victim) victim = solver_pid(read_text(err_path), solver);
+    if (victim && fs::exists(dir / "last.h5") && checkpoint_step(dir / "last.h5") > 40) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ASSERT_GT(fluid, 0) << read_text(err_path);
-  ASSERT_EQ(::kill(fluid, SIGKILL), 0);
+  ASSERT_GT(victim, 0) << read_text(err_path);
+  ASSERT_EQ(::kill(victim, SIGKILL), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status)) << "the coupler died by a signal";
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string log = read_text(err_path);
-  EXPECT_NE(log.find("the fluid solver"), std::string::npos) << log;
+  EXPECT_NE(log.find("the " + solver + " solver (pid " + std::to_string(victim) + ")"), std::string::npos) << log;
   EXPECT_NE(log.find("signal 9"), std::string::npos) << log;
   // The run file is readable to its last frame, every value finite.
   cosim::output::RunFileReader killed(dir / "killed.h5");
   ASSERT_GT(killed.frame_count(), 2u);
   const auto last = killed.frame(killed.frame_count() - 1);
   for (const auto& x : last.position) EXPECT_TRUE(std::isfinite(x.x()) && std::isfinite(x.y()));
+  for (const auto& v : last.velocity) EXPECT_TRUE(std::isfinite(v.x()) && std::isfinite(v.y()));
   // --restart from the last checkpoint finishes a run ending 3 ms after it, as the uninterrupted run does.
   restart_matches_uninterrupted(dir, dir / "last.h5", dir / "killed.h5");
+  fs::remove_all(dir);
+}
+
+TEST(CoupledRestartFault, KilledFluidIsNamedTheOutputIsReadableAndTheRestartFinishesTheRun) {
+  kill_solver_then_restart("fluid");
+}
+
+TEST(CoupledRestartFault, KilledDemIsNamedTheOutputIsReadableAndTheRestartFinishesTheRun) {
+  kill_solver_then_restart("dem");
+}
+
+// SIGTERM to `coupler run --checkpoint`: as SIGINT, with exit status 143 (128 + 15); the coupler, the DEM and the
+// fluid are all gone when the coupler has exited, and the restart continues the run bit for bit.
+TEST(CoupledRestartFault, SigtermWritesACheckpointExits143StopsBothSolversAndTheRestartMatches) {
+  const fs::path dir = fresh_dir("sigterm");
+  write(dir / "s.yaml", drag_law_scenario("explicit"));
+  const fs::path out = dir / "first.h5", checkpoint = dir / "stop.h5", err = dir / "first_stderr.txt";
+  const pid_t pid = spawn_long_coupler(dir, out, checkpoint, {}, err);
+  pid_t dem = 0, fluid = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && !(dem && fluid)) {
+    const std::string log = read_text(err);
+    dem = solver_pid(log, "dem");
+    fluid = solver_pid(log, "fluid");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GT(dem, 0) << read_text(err);
+  ASSERT_GT(fluid, 0) << read_text(err);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "the coupler died by the signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 143) << read_text(err);
+  EXPECT_TRUE(process_gone(dem)) << "dem serve (pid " << dem << ") outlived the coupler";
+  EXPECT_TRUE(process_gone(fluid)) << "the fluid solver (pid " << fluid << ") outlived the coupler";
+  EXPECT_NE(read_text(err).find("--restart " + checkpoint.string()), std::string::npos) << read_text(err);
+  ASSERT_TRUE(fs::exists(checkpoint)) << read_text(err);
+  EXPECT_FALSE(fs::exists(checkpoint.string() + ".tmp"));
+  EXPECT_GE(last_step(out), 0);  // the stopped run's file is readable
+  restart_matches_uninterrupted(dir, checkpoint, out);
   fs::remove_all(dir);
 }
 

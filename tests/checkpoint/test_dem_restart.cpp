@@ -1,6 +1,8 @@
 // `dem run --checkpoint` and `dem run --restart` end to end: a run stopped at a checkpoint (at the end of a shorter
 // run, or by SIGINT) and restarted writes, bit for bit, the rows the uninterrupted run writes after the
 // checkpoint's step; bad checkpoint files are refused before any output, naming the file and what is wrong.
+#include "test_support.hpp"
+
 #include "cosim/output/checkpoint_file.hpp"
 #include "cosim/output/h5_file.hpp"
 
@@ -24,30 +26,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using cosim::output::H5File;
+using namespace cosim::checkpoint_testing;
 
 const std::string kDem = std::string(COSIM_BINARY_DIR) + "/bin/dem";
 const std::string kScenario = std::string(COSIM_SOURCE_DIR) + "/scenarios/default.yaml";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cosim_checkpoint_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// Runs `dem <arguments>` in `dir`; returns the exit status (stderr in dir/stderr.txt).
-int dem(const std::string& arguments, const fs::path& dir) {
-  const std::string command = "cd '" + dir.string() + "' && '" + kDem + "' " + arguments + " > stdout.txt 2> stderr.txt";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int dem(const std::string& arguments, const fs::path& dir) { return run_program("dem", arguments, dir); }
 
 std::int64_t checkpoint_step(const fs::path& path) {
   const H5File file = cosim::output::open_checkpoint(path);
@@ -59,27 +44,6 @@ const char* const kRowDatasets[] = {"/series/time", "/series/step", "/series/com
                                     "/frames/time", "/frames/step", "/frames/position", "/frames/angle",
                                     "/frames/velocity", "/frames/angular_velocity"};
 
-/// The rows of `dataset` whose step (/series/step or /frames/step) is in [first, last], as raw bytes.
-std::vector<unsigned char> rows(const H5File& file, const std::string& dataset, std::int64_t first, std::int64_t last) {
-  const std::string group = dataset.substr(0, dataset.find('/', 1));
-  const std::vector<std::int64_t> steps = file.read_int64s(group + "/step");
-  const cosim::output::Shape shape = file.dataset_shape(dataset);
-  std::size_t row = 1;
-  for (std::size_t k = 1; k < shape.size(); ++k) row *= shape[k];
-  std::vector<unsigned char> out;
-  auto take = [&](const auto& values) {
-    using T = typename std::decay_t<decltype(values)>::value_type;
-    for (std::size_t r = 0; r < steps.size(); ++r) {
-      if (steps[r] < first || steps[r] > last) continue;
-      const auto* bytes = reinterpret_cast<const unsigned char*>(values.data() + r * row);
-      out.insert(out.end(), bytes, bytes + row * sizeof(T));
-    }
-  };
-  if (file.dataset_type(dataset) == cosim::output::ElementType::kInt64) take(file.read_int64s(dataset));
-  else take(file.read_doubles(dataset));
-  return out;
-}
-
 /// Every row dataset of `part` with steps in [first, last] equals the uninterrupted run's rows in that range,
 /// and there is at least one such row.
 void expect_same_rows(const fs::path& whole_path, const fs::path& part_path, std::int64_t first, std::int64_t last) {
@@ -90,11 +54,6 @@ void expect_same_rows(const fs::path& whole_path, const fs::path& part_path, std
     ASSERT_EQ(a.size(), b.size()) << dataset << " rows with steps in [" << first << ", " << last << "]";
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size()), 0) << dataset << ", steps [" << first << ", " << last << "]";
   }
-}
-
-std::int64_t last_step(const fs::path& run_file) {
-  const std::vector<std::int64_t> steps = H5File::open_read(run_file).read_int64s("/series/step");
-  return steps.back();
 }
 
 // The default scenario (60 settled polygons, friction, a 1 ms floor pulse at t = 5 ms written every step), cut

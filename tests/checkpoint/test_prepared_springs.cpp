@@ -1,6 +1,8 @@
 // Tangential springs in prepared packings (issue #3): `dem prepare` stores the settled packing's full state with
 // its last frame (/dem/final_state), and a `dem run` from that file continues the settling run to the bit —
 // springs, overlap areas and predictor–corrector history included — with its own clock starting at t = 0.
+#include "test_support.hpp"
+
 #include "cosim/output/h5_file.hpp"
 
 #include <gtest/gtest.h>
@@ -18,13 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using cosim::output::H5File;
 
-const std::string kDem = std::string(COSIM_BINARY_DIR) + "/bin/dem";
 
-int dem(const std::string& arguments, const fs::path& dir) {
-  const std::string command = "cd '" + dir.string() + "' && '" + kDem + "' " + arguments + " > stdout.txt 2> stderr.txt";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int dem(const std::string& arguments, const fs::path& dir) { return cosim::checkpoint_testing::run_program("dem", arguments, dir); }
 
 constexpr const char* kMaterial =
     "box:       {width: 0.02, height: 0.1}\n"
@@ -41,9 +38,7 @@ std::string prepare_yaml(double max_time) {
 }
 
 TEST(PreparedSprings, RunFromAPreparedFileContinuesTheSettlingRunBitForBit) {
-  const fs::path dir = fs::temp_directory_path() / ("cosim_checkpoint_prepared_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = cosim::checkpoint_testing::fresh_dir("prepared");
   std::ofstream(dir / "prepare.yaml") << prepare_yaml(0.08) << "output: {file: prepared.h5, interval: 1.0, xdmf: false}\n";
   // The same settling run 4 ms longer, every step written: the continuation to compare with.
   std::ofstream(dir / "longer.yaml") << prepare_yaml(0.084)

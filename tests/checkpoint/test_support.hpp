@@ -1,5 +1,5 @@
-// Helpers of the coupled checkpoint tests: run the executables in a folder, and compare the rows of run files
-// byte for byte by step range (tests/checkpoint/test_coupled_restart.cpp).
+// Helpers of the checkpoint tests (dem run and coupler run): run the executables in a folder, and compare the rows of run files
+// byte for byte by step range.
 #pragma once
 
 #include "cosim/output/h5_file.hpp"

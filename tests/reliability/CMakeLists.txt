@@ -5,3 +5,8 @@ add_dependencies(test_reliability_blow_up coupler dem fluid)
 # Damaged HDF5 input refused before libhdf5 reads it (a vlen string's stored length against the file size).
 cosim_add_test(NAME test_reliability_damaged_files SOURCES test_damaged_files.cpp LIBS cosim::output hdf5::hdf5
   LABELS unit TIMEOUT 60)
+# User-supplied HDF5 files are read in a child process first (fuzz findings 2 and 6: libhdf5's own crash or leak
+# stays in the child): the guard's three outcomes, and the programs refusing finding 6's file by name.
+cosim_add_test(NAME test_reliability_foreign_files SOURCES test_foreign_file_guard.cpp LIBS cosim::output
+  LABELS system TIMEOUT 60)
+add_dependencies(test_reliability_foreign_files dem coupler)

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -55,6 +56,38 @@ TEST(BlowUp, CoupledDemBlowUpNamesTheDemSolverTheStepTheParticleAndASmallerDt) {
   EXPECT_NE(r.err.find("try time.dt <="), std::string::npos) << r.err;
   const cosim::output::RunFileReader reader(dir / "run.h5");
   EXPECT_GE(reader.frame_count(), 1u);  // the initial frame survives the failure
+}
+
+// Under sub-cycling (up to 4 DEM steps per coupler request: the default packing in the drag-law fluid, dt = 3e-4 s,
+// 8x the stable step) the diagnosis counts in one unit, DEM steps, with the simulated time: the coupler's "DEM
+// step N (t = N dt)", the request for DEM steps N+1 to N+k (t = N dt to (N+k) dt, 1 < k <= 4), and the blow-up "at
+// step M (t = M dt)" inside it. Before, the two counts had no unit and disagreed ("step 0 (t = 0 s): ... 'dem'
+// failed in step 0: DEM blow-up at step 2").
+TEST(BlowUp, UnderSubCyclingTheCouplerAndTheDemNameTheSameStepWithItsTime) {
+  const fs::path dir = fresh_dir("sub_cycled");
+  const double dt = 3e-4;
+  const Result r = run("coupler", "run '" + (kSource / "scenarios/default.yaml").string() +
+                                      "' --set time.dt=3e-4 --set time.end=0.1 --set 'fluid={density: 1000, viscosity: "
+                                      "1.0e-3, mesh_size: 0.01, core_ratio: 0.72}' --set 'coupling={fluid_solver: "
+                                      "drag-law, drag_coefficient: 2.0, every: 4}' --out run.h5", dir);
+  EXPECT_NE(r.exit_code, 0);
+  const std::regex diagnosis("DEM step ([0-9]+) \\(t = ([-0-9.e+]+) s\\): .*the request for DEM steps ([0-9]+) to "
+                             "([0-9]+) \\(t = ([-0-9.e+]+) to ([-0-9.e+]+) s\\) failed: DEM blow-up at step ([0-9]+) "
+                             "\\(t = ([-0-9.e+]+) s\\)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, diagnosis)) << r.err;
+  const long n = std::stol(m[1]), first = std::stol(m[3]), last = std::stol(m[4]), failed = std::stol(m[7]);
+  EXPECT_EQ(first, n + 1);
+  EXPECT_GT(last, first);  // a sub-cycled request
+  EXPECT_LE(last, n + 4);
+  EXPECT_GE(failed, first);
+  EXPECT_LE(failed, last);
+  // Each time is its step times dt (to the 6 digits printed).
+  EXPECT_NEAR(std::stod(m[2]), n * dt, 1e-6 * dt * (n + 1));
+  EXPECT_NEAR(std::stod(m[5]), n * dt, 1e-6 * dt * (n + 1));
+  EXPECT_NEAR(std::stod(m[6]), last * dt, 1e-6 * dt * last);
+  EXPECT_NEAR(std::stod(m[8]), failed * dt, 1e-6 * dt * failed);
+  fs::remove_all(dir);
 }
 
 // Fluid at rest among three holes, all walls tapped at 1000 m/s over 10 ms, low viscosity, dt = 2 ms: the

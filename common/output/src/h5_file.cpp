@@ -96,34 +96,26 @@ H5File H5File::create(const std::filesystem::path& path, OverwritePolicy policy)
   return H5File(std::move(file), path, true);
 }
 
-H5File H5File::open_read(const std::filesystem::path& path) {
+H5File H5File::open_existing(const std::filesystem::path& path, unsigned flags) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw OutputError(path.string() + ": no such file");
   if (!std::filesystem::is_regular_file(path, error)) throw OutputError(path.string() + ": not a regular file");
   QuietHdf5Errors quiet;
   const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
   if (is_hdf5 == 0) throw OutputError(path.string() + ": not an HDF5 file");
-  detail::Handle file(is_hdf5 > 0 ? H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT) : -1, H5Fclose);
+  const bool writable = flags == H5F_ACC_RDWR;
+  detail::Handle file(is_hdf5 > 0 ? H5Fopen(path.c_str(), flags, H5P_DEFAULT) : -1, H5Fclose);
   if (!file.valid()) {
-    throw OutputError(path.string() + ": cannot open HDF5 file (truncated or damaged): " + hdf5_reason());
-  }
-  return H5File(std::move(file), path, false);
-}
-
-H5File H5File::open_write(const std::filesystem::path& path) {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw OutputError(path.string() + ": no such file");
-  if (!std::filesystem::is_regular_file(path, error)) throw OutputError(path.string() + ": not a regular file");
-  QuietHdf5Errors quiet;
-  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
-  if (is_hdf5 == 0) throw OutputError(path.string() + ": not an HDF5 file");
-  detail::Handle file(is_hdf5 > 0 ? H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT) : -1, H5Fclose);
-  if (!file.valid()) {
-    throw OutputError(path.string() + ": cannot open HDF5 file for writing (truncated, damaged or read-only): " +
+    throw OutputError(path.string() + (writable ? ": cannot open HDF5 file for writing (truncated, damaged or read-only): "
+                                                : ": cannot open HDF5 file (truncated or damaged): ") +
                       hdf5_reason());
   }
-  return H5File(std::move(file), path, true);
+  return H5File(std::move(file), path, writable);
 }
+
+H5File H5File::open_read(const std::filesystem::path& path) { return open_existing(path, H5F_ACC_RDONLY); }
+
+H5File H5File::open_write(const std::filesystem::path& path) { return open_existing(path, H5F_ACC_RDWR); }
 
 void H5File::flush() {
   QuietHdf5Errors quiet;

@@ -18,7 +18,7 @@ struct RunCommand {
   std::optional<std::string> dem_endpoint;        ///< connect to a DEM already serving there (no spawn)
   std::optional<std::string> fluid_endpoint;      ///< connect to a fluid already serving there (no spawn)
   /// Coupled checkpoints (coupled_checkpoint.hpp): written every `checkpoint_every` simulated seconds, on
-  /// SIGINT/SIGTERM (then the run stops: exit 130) and at the end.
+  /// SIGINT/SIGTERM (then the run stops: exit 130 or 143) and at the end.
   std::optional<std::filesystem::path> checkpoint;
   std::optional<double> checkpoint_every;         ///< s
   std::optional<std::filesystem::path> restart;   ///< continue from this coupled checkpoint (write a new --out)
@@ -29,7 +29,7 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitSolverFailed = 1,   ///< a solver died, hung, reported an error or sent invalid data
   kExitBadInput = 2,       ///< the scenario or the command line is wrong; nothing was started or written
-  kExitInterrupted = 130,  ///< SIGINT or SIGTERM: solvers stopped, output flushed
+  kExitInterrupted = 130,  ///< SIGINT (SIGTERM: 143, output::exit_code_for_signal): solvers stopped, output flushed
 };
 
 /// Runs the command; messages go to the log (stderr), the JSON summary to stdout. Never throws.

@@ -32,6 +32,10 @@ void write_dem_checkpoint(const std::filesystem::path& path, const DemCheckpoint
 /// OutputError for a file that is missing, truncated, foreign, of another version or program, or incomplete.
 DemCheckpoint read_dem_checkpoint(const std::filesystem::path& path);
 
+/// The state in `group` of the checkpoint at `path` (a coupled checkpoint's "/dem"), for a restore.
+/// OutputError as read_dem_checkpoint. Both read the file in a child process first (output::read_in_child_first).
+SimulationState read_checkpoint_state(const std::filesystem::path& path, std::string_view group);
+
 /// The group of a `dem prepare` run file that holds the settled packing's full state (write_state layout): the
 /// contact memory (tangential springs, overlap areas) and predictor–corrector history of its last frame.
 inline constexpr std::string_view kPreparedStateGroup = "/dem/final_state";
@@ -40,6 +44,11 @@ inline constexpr std::string_view kPreparedStateGroup = "/dem/final_state";
 /// that state. Empty for any other scenario or frame (a run from it starts with all springs at zero).
 /// OutputError naming the file for a final state that is unreadable or does not belong to the last frame.
 std::optional<SimulationState> prepared_state(const scenario::Scenario& scenario);
+
+/// Reads particles.from (when the scenario has one) in a child process, as particles_from and prepared_state
+/// will: returns when they would succeed, throws their error when they would fail, and output::ForeignFileCrash
+/// naming the file when libhdf5 crashes on it (output/foreign_file_guard.hpp). Call it before particles_from.
+void check_particle_source(const scenario::Scenario& scenario);
 
 /// Replaces `particles` (read from the prepared file's last frame by particles_from, outlines re-centred and
 /// masses recomputed: equal up to round-off) by the final state's own, to the bit, when they agree to 1e-12

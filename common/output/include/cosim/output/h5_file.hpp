@@ -179,6 +179,8 @@ class H5File {
 
  private:
   H5File(detail::Handle file, std::filesystem::path path, bool writable);
+  // open_read / open_write: the checks both make, then H5Fopen with flags H5F_ACC_RDONLY or H5F_ACC_RDWR.
+  static H5File open_existing(const std::filesystem::path& path, unsigned flags);
   std::int64_t id() const;
   std::string where(std::string_view what) const;  // "<file>: <what>"
 
