@@ -86,6 +86,7 @@ struct NavierStokesSolver::Impl {
   SolverOptions options;
   Constraints constraints;
   SystemPattern pattern;
+  BoundaryRows boundary;                              // the residual rows the forces read (fixed topology)
   std::unique_ptr<ReusingLinearSolver> linear_solver;
   double factored_time_coefficient = 0;               // a0/Δt of the matrix last factored (reuse policy)
   std::vector<double> values, residual, rhs, delta;
@@ -103,6 +104,7 @@ struct NavierStokesSolver::Impl {
       : space(std::move(s)), problem(std::move(p)), options(o) {
     constraints = make_constraints(space, problem.boundary_conditions);
     pattern = build_system_pattern(space, constraints.constrained);
+    boundary = boundary_rows(space);
     linear_solver = std::make_unique<ReusingLinearSolver>(pattern.size, pattern.col_start, pattern.row_index, options.reuse);
     x.assign(static_cast<std::size_t>(space.dof_count()), 0.0);
     apply_dirichlet_values(space, constraints, problem.boundary_conditions, t, x);
@@ -193,17 +195,32 @@ struct NavierStokesSolver::Impl {
     // true-stress form for the torque (surface_forces_internal.hpp explains why). Newton's converged residual
     // pass is the first of them already.
     const auto t_forces = Clock::now();
+    // Only their boundary rows are read (surface_forces_internal.hpp): without Newton's converged residual pass,
+    // both come from the boundary triangles alone (bit-identical on those rows to a full pass, 0 elsewhere).
     if (final_residual_known) {
       last_residual.swap(residual);
     } else {
-      assemble_system(space, pattern, input, last_residual, nullptr);
-      if (single_linear_solve) report.residual_norms.push_back(norm_free(last_residual, constraints.constrained));
+      assemble_boundary_residual(space, boundary, input, last_residual);
+      if (single_linear_solve) report.residual_norms.push_back(linear_residual_norm());
     }
     input.coefficients.true_stress_residual = true;
-    assemble_system(space, pattern, input, last_residual_true_stress, nullptr);
+    assemble_boundary_residual(space, boundary, input, last_residual_true_stress);
     report.seconds.assemble += seconds_since(t_forces);
     report.seconds.total = seconds_since(start);
     return report;
+  }
+
+  /// ‖A δ − rhs‖₂ on the free rows for the last linear solve (`values`, `delta`, `rhs`): the residual of the Oseen
+  /// system after its solve, which is affine in the state (R(x + δ) = R(x) + A δ, rhs = −R(x) on free rows).
+  double linear_residual_norm() const {
+    std::vector<double> r(rhs.size(), 0.0);
+    for (int j = 0; j < pattern.size; ++j) {
+      const double dj = delta[static_cast<std::size_t>(j)];
+      for (auto k = pattern.col_start[static_cast<std::size_t>(j)]; k < pattern.col_start[static_cast<std::size_t>(j) + 1]; ++k)
+        r[static_cast<std::size_t>(pattern.row_index[static_cast<std::size_t>(k)])] += values[static_cast<std::size_t>(k)] * dj;
+    }
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] -= rhs[i];
+    return norm_free(r, constraints.constrained);
   }
 
   /// The blow-up check of a step to t_new (x holds the new state; `before_solve`: x holds the step's start, whose

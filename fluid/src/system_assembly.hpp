@@ -27,4 +27,18 @@ struct AssemblyInput {
 void assemble_system(const TaylorHoodSpace& space, const SystemPattern& pattern, const AssemblyInput& input,
                      std::vector<double>& residual, std::vector<double>* values);
 
+/// The residual rows the surface forces read (surface_forces_internal.hpp: the dofs of the P2 nodes on any
+/// boundary marker, and the pressure dofs of boundary vertices) and the triangles that contribute to them
+/// (every triangle with a boundary node), ascending. Fixed for a mesh topology.
+struct BoundaryRows {
+  std::vector<int> triangles;
+  std::vector<char> complete;  ///< per dof: 1 for a boundary row
+};
+BoundaryRows boundary_rows(const TaylorHoodSpace& space);
+
+/// The residual of assemble_system on the boundary rows only, 0 on the others: the same element
+/// contributions summed in the same triangle order, so those rows are bit-identical to the full pass's.
+void assemble_boundary_residual(const TaylorHoodSpace& space, const BoundaryRows& rows, const AssemblyInput& input,
+                                std::vector<double>& residual);
+
 }  // namespace cosim::fluid

@@ -110,7 +110,11 @@ struct SolverHistory {
   int steps = 0;                            ///< BDF history length: 0 (next step BDF1, u_n taken from solution), 1, 2
   double dt_previous = 0;                   ///< t_n − t_{n−1}, s (variable-step BDF2)
   double time = 0;                          ///< t_n, s
-  std::vector<double> last_residual, last_residual_true_stress;  ///< of the last solve (residual-based forces)
+  /// Of the last solve (residual-based forces): the residual at the final state in the solve's form and in the
+  /// true-stress form. Exact on the boundary rows (the P2 nodes of every boundary marker, the pressure at boundary
+  /// vertices), the only ones the forces read; the other rows are 0, except Newton's `last_residual` (its
+  /// converged residual pass, full).
+  std::vector<double> last_residual, last_residual_true_stress;
   /// The linear solver's reuse state (FactorizationReuse; reusing_linear_solver.hpp): the matrix values the
   /// current factorization was made from, in the system pattern's layout (empty when it is stale or there is
   /// none: the next solve factors afresh), whether it is stale, and the mass coefficient a0/Δt of that matrix
