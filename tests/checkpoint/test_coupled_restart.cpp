@@ -265,9 +265,10 @@ TEST(CoupledRestartFault, KilledDemIsNamedTheOutputIsReadableAndTheRestartFinish
   kill_solver_then_restart("dem");
 }
 
-// SIGTERM to `coupler run --checkpoint`: as SIGINT, with exit status 143 (128 + 15); the coupler, the DEM and the
-// fluid are all gone when the coupler has exited, and the restart continues the run bit for bit.
-TEST(CoupledRestartFault, SigtermWritesACheckpointExits143StopsBothSolversAndTheRestartMatches) {
+// SIGTERM to `coupler run --checkpoint`: as SIGINT (whose test above also restarts), with exit status 143
+// (128 + 15; it was 130 before session 4); the coupler, the DEM and the fluid are all gone when the coupler has
+// exited; the checkpoint is of the step the stopped run's file ends with.
+TEST(CoupledRestartFault, SigtermWritesACheckpointExits143AndStopsBothSolvers) {
   const fs::path dir = fresh_dir("sigterm");
   write(dir / "s.yaml", drag_law_scenario("explicit"));
   const fs::path out = dir / "first.h5", checkpoint = dir / "stop.h5", err = dir / "first_stderr.txt";
@@ -282,7 +283,7 @@ TEST(CoupledRestartFault, SigtermWritesACheckpointExits143StopsBothSolversAndThe
   }
   ASSERT_GT(dem, 0) << read_text(err);
   ASSERT_GT(fluid, 0) << read_text(err);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -293,8 +294,7 @@ TEST(CoupledRestartFault, SigtermWritesACheckpointExits143StopsBothSolversAndThe
   EXPECT_NE(read_text(err).find("--restart " + checkpoint.string()), std::string::npos) << read_text(err);
   ASSERT_TRUE(fs::exists(checkpoint)) << read_text(err);
   EXPECT_FALSE(fs::exists(checkpoint.string() + ".tmp"));
-  EXPECT_GE(last_step(out), 0);  // the stopped run's file is readable
-  restart_matches_uninterrupted(dir, checkpoint, out);
+  EXPECT_EQ(checkpoint_step(checkpoint), last_step(out));  // the file is readable and ends at the checkpoint
   fs::remove_all(dir);
 }
 
