@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -58,6 +59,9 @@ void run_packing(benchmark::State& state, std::vector<dem::Particle> particles, 
   const double n = static_cast<double>(sim.particles().size());
   state.counters["particles"] = n;
   state.counters["contacts"] = static_cast<double>(sim.contact_count());
+  // Share of the particle–particle overlaps taken from the remembered arcs (the rest: the full clip).
+  state.counters["from_arcs"] =
+      static_cast<double>(sim.overlaps_from_arcs()) / std::max<double>(1.0, static_cast<double>(sim.pair_overlaps()));
   state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["particle_steps_per_second"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate);

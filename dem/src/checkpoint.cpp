@@ -75,6 +75,10 @@ void write_state(output::H5File& file, std::string_view group, const SimulationS
   }
   file.write_dataset(join(g, "contact_history_key"), keys, {c});
   file.write_dataset(join(g, "contact_history_area_spring"), memory, {c, 2});
+  std::vector<std::int64_t> arcs;  // ContactMemory::arcs: first_start, first_count, second_start, second_count
+  for (const ContactMemory& m : s.contact_history)
+    arcs.insert(arcs.end(), {m.arcs.first_start, m.arcs.first_count, m.arcs.second_start, m.arcs.second_count});
+  file.write_dataset(join(g, "contact_history_arcs"), arcs, {c, 4});
 
   std::vector<std::int64_t> pairs;
   std::vector<double> values;
@@ -130,6 +134,19 @@ SimulationState read_state(const output::H5File& file, std::string_view group) {
   const std::vector<double> memory = r.doubles("contact_history_area_spring", {c, 2});
   s.contact_history.resize(c);
   for (std::size_t j = 0; j < c; ++j) s.contact_history[j] = {static_cast<std::uint64_t>(keys[j]), memory[2 * j], memory[2 * j + 1]};
+  // The overlap arcs (session 4); files written before them have none: every contact then starts with the full clip.
+  if (file.exists(r.path("contact_history_arcs"))) {
+    const std::vector<std::int64_t> arcs = r.int64s("contact_history_arcs", {c, 4});
+    for (std::size_t j = 0; j < c; ++j) {
+      const std::int64_t* a = arcs.data() + 4 * j;
+      for (int q = 0; q < 4; ++q)
+        if (a[q] < 0 || a[q] > static_cast<std::int64_t>(geometry::kMaxVertices))
+          r.fail(r.path("contact_history_arcs") + ": row " + std::to_string(j) + " has " + std::to_string(a[q]) +
+                 " (vertex indices and counts are 0.." + std::to_string(geometry::kMaxVertices) + ")");
+      s.contact_history[j].arcs = {static_cast<std::uint8_t>(a[0]), static_cast<std::uint8_t>(a[1]),
+                                   static_cast<std::uint8_t>(a[2]), static_cast<std::uint8_t>(a[3])};
+    }
+  }
 
   const std::vector<std::int64_t> pairs = r.int64s("contact_pair", {k, 2});
   const std::vector<double> values = r.doubles("contact_values", {k, 7});

@@ -164,10 +164,15 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     const double reach = ri + radius_[j];
     if (d.squaredNorm() >= reach * reach) return;
     if ((box_lo_[i].array() > box_hi_[j].array()).any() || (box_lo_[j].array() > box_hi_[i].array()).any()) return;
+    const std::uint64_t key = pair_key(i, j);
+    const ContactHistory* before = previous(key);
+    geometry::OverlapArcs arcs = before ? before->arcs : geometry::OverlapArcs{};
     const geometry::OverlapMeasures overlap =
         geometry::overlap_measures(outline(i), outline(j), {xi, velocity_[i], angular_velocity_[i]},
-                                   {position_[j], velocity_[j], angular_velocity_[j]});
+                                   {position_[j], velocity_[j], angular_velocity_[j]}, arcs);
     if (overlap.empty()) return;
+    overlaps_from_arcs_ += overlap.from_arcs ? 1 : 0;
+    ++pair_overlaps_;
     if (overlap.area > kMaxOverlapFraction * std::min(area_[i], area_[j]))
       throw BlowUpError(describe(step_count_ + 1, time_ + dt_, j, "overlap with particle " + std::to_string(i) +
                                  " exceeds a quarter of the particle area", dt_, suggested_dt()),
@@ -179,8 +184,6 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     const double l1 = arm_i.norm(), l2 = arm_j.norm();
     const Vec2 vi = velocity_[i] + angular_velocity_[i] * geometry::perp(arm_i);
     const Vec2 vj = velocity_[j] + angular_velocity_[j] * geometry::perp(arm_j);
-    const std::uint64_t key = pair_key(i, j);
-    const ContactHistory* before = previous(key);
     const double previous_area = before ? before->area : (inverse_dt == 0.0 ? g.area : 0.0);
     ContactLawInput in;
     in.area = g.area;
@@ -195,7 +198,7 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
     in.dt = dt_spring;
     in.friction = mat.friction;
     const ContactLawResult f = contact_law(in, mat);
-    next_history_.push_back({key, g.area, f.spring});
+    next_history_.push_back({key, g.area, f.spring, arcs});
     const Vec2 on_j = f.normal_force * g.normal + f.tangential_force * geometry::perp(g.normal);
     force_[j] += on_j;
     force_[i] -= on_j;
@@ -248,7 +251,7 @@ void Simulation::add_wall_contacts(std::int32_t i, const WallVelocities& walls, 
     in.dt = dt_spring;
     in.friction = mat.wall_friction;
     const ContactLawResult f = contact_law(in, mat);
-    next_history_.push_back({key, overlap.area, f.spring});
+    next_history_.push_back({key, overlap.area, f.spring, {}});
     const Vec2 on_particle = f.normal_force * normal + f.tangential_force * tangent;
     force_[i] += on_particle;
     torque_[i] += geometry::cross(arm, on_particle);

@@ -52,7 +52,7 @@ bool bitwise_equal(const SimulationState& a, const SimulationState& b) {
     return same_bits(u.r0, v.r0) && same_bits(u.r1, v.r1) && same_bits(u.r2, v.r2);
   };
   const auto memory = [](const ContactMemory& u, const ContactMemory& v) {
-    return u.key == v.key && same_bits(u.area, v.area) && same_bits(u.spring, v.spring);
+    return u.key == v.key && same_bits(u.area, v.area) && same_bits(u.spring, v.spring) && u.arcs == v.arcs;
   };
   bool walls = true;
   for (std::size_t w = 0; w < kWallCount; ++w) walls = walls && same_bits(a.wall_forces[w], b.wall_forces[w]);
@@ -73,7 +73,7 @@ SimulationState Simulation::state() const {
   s.particles = particles_;
   s.nordsieck = state_;
   s.contact_history.reserve(history_.size());
-  for (const ContactHistory& h : history_) s.contact_history.push_back({h.key, h.area, h.spring});
+  for (const ContactHistory& h : history_) s.contact_history.push_back({h.key, h.area, h.spring, h.arcs});
   s.external_forces = external_force_;
   s.external_torques = external_torque_;
   s.contacts = contacts_;
@@ -118,7 +118,7 @@ void Simulation::restore(const SimulationState& s) {
   state_ = s.nordsieck;
   history_.clear();
   history_.reserve(s.contact_history.size());
-  for (const ContactMemory& c : s.contact_history) history_.push_back({c.key, c.area, c.spring});
+  for (const ContactMemory& c : s.contact_history) history_.push_back({c.key, c.area, c.spring, c.arcs});
   next_history_.clear();
   history_cursor_ = 0;
   external_force_ = s.external_forces;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -16,7 +17,9 @@ namespace {
 struct TaggedVertex {
   Vec2 point;
   bool edge_on_second;  ///< the edge from this vertex to the next lies on the clipping outline
+  std::uint8_t edge;    ///< that edge's index on its own outline (edge k joins vertex k to k + 1): OverlapArcs
 };
+static_assert(kMaxVertices <= 256, "TaggedVertex::edge is one byte");
 
 // The allocation-free working polygon of the hot path. Capacity: clipping a convex polygon by one line adds at
 // most one vertex, so an n-gon clipped by the m edges of another keeps at most n + m ≤ 2·kMaxVertices vertices.
@@ -36,7 +39,7 @@ struct FixedBuffer {
 template <class Buffer>
 void load(std::span<const Vec2> polygon, Buffer& out) {
   out.clear();
-  for (const Vec2& v : polygon) out.push_back({v, false});
+  for (std::size_t i = 0; i < polygon.size(); ++i) out.push_back({polygon[i], false, static_cast<std::uint8_t>(i)});
 }
 
 // The round-off band of side(x) = cross(direction, x − origin): |side| below it counts as on the line (a few ulps
@@ -50,8 +53,9 @@ double on_line_tolerance(const Vec2& origin, const Vec2& direction) {
 // Keeps the part of `in` where side(x) = cross(direction, x − origin) ≥ 0 (left of the directed line).
 // Points on the line (within on_line_tolerance) count as inside, so touching outlines give a zero-area polygon,
 // removed later; an edge lying on both outlines keeps the clipped polygon's tag.
+// `clip_edge` is the index of the clipping edge on its outline (the tag of the edges the pass creates).
 template <class Input, class Buffer>
-void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Buffer& out) {
+void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Buffer& out, std::uint8_t clip_edge) {
   out.clear();
   const std::size_t n = in.size();
   if (n == 0) return;
@@ -70,15 +74,15 @@ void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Bu
       if (d_next >= 0.0) {
         out.push_back(cur);
       } else if (d_cur == 0.0) {
-        out.push_back({cur.point, true});  // leaving along the clip line from a point on it
+        out.push_back({cur.point, true, clip_edge});  // leaving along the clip line from a point on it
       } else {
         out.push_back(cur);
         const double t = d_cur / (d_cur - d_next);
-        out.push_back({cur.point + t * (next.point - cur.point), true});
+        out.push_back({cur.point + t * (next.point - cur.point), true, clip_edge});
       }
     } else if (d_next > 0.0) {
       const double t = d_cur / (d_cur - d_next);
-      out.push_back({cur.point + t * (next.point - cur.point), cur.edge_on_second});
+      out.push_back({cur.point + t * (next.point - cur.point), cur.edge_on_second, cur.edge});
     }
     d_cur = d_next;
   }
@@ -132,8 +136,14 @@ Overlap finish(const Buffer& clipped) {
 // The measures of the tagged result: the fan sums of `finish` (area, centroid), then in one pass over the edges
 // the first-outline normal sum, the dA/dt sum of overlap_area_rate and the crossings, each accumulated in the
 // order and with the expressions used there (bit-identical results). Empty when the area is not positive.
+// The edges at the two ends of each outline's run in an overlap with two crossings (OverlapArcs).
+struct RunEnds {
+  std::uint8_t first_begin = 0, first_end = 0, second_begin = 0, second_end = 0;  // edge indices, inclusive
+};
+
 template <class Buffer>
-OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const RigidMotion& second) {
+OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const RigidMotion& second,
+                        RunEnds* runs = nullptr) {
   OverlapMeasures result;
   const std::size_t n = clipped.size();
   if (n < 3) return result;
@@ -150,15 +160,21 @@ OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const R
   Vec2 normal = Vec2::Zero();
   double rate = 0.0;
   bool incoming = clipped[n - 1].edge_on_second;
+  std::uint8_t incoming_edge = clipped[n - 1].edge;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& p = clipped[k].point;
     const Vec2& q = clipped[k + 1 < n ? k + 1 : 0].point;
     const bool on_second = clipped[k].edge_on_second;
     if (incoming != on_second) {
-      if (result.crossing_count < 2) result.crossings[result.crossing_count] = p;
+      if (result.crossing_count < 2) {
+        result.crossings[result.crossing_count] = p;
+        if (runs && on_second) *runs = {runs->first_begin, incoming_edge, clipped[k].edge, runs->second_end};
+        if (runs && !on_second) *runs = {clipped[k].edge, runs->first_end, runs->second_begin, incoming_edge};
+      }
       ++result.crossing_count;
     }
     incoming = on_second;
+    incoming_edge = clipped[k].edge;
     const Vec2 d = q - p;
     const Vec2 outward(d.y(), -d.x());  // |outward| = edge length; outward for a CCW polygon
     if (!on_second) normal += outward;
@@ -179,7 +195,7 @@ OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const R
 struct UntaggedView {
   std::span<const Vec2> points;
   std::size_t size() const { return points.size(); }
-  TaggedVertex operator[](std::size_t i) const { return {points[i], false}; }
+  TaggedVertex operator[](std::size_t i) const { return {points[i], false, static_cast<std::uint8_t>(i)}; }
 };
 
 template <class Buffer>
@@ -214,11 +230,12 @@ const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, 
   Buffer* out = &first;
   for (std::size_t k = 0, j = start; k < m; ++k) {
     const Vec2& p = b[j];
+    const auto edge = static_cast<std::uint8_t>(j);
     j = j + 1 < m ? j + 1 : 0;
     const Vec2 direction = b[j] - p;
     if (box_left_of(lo, hi, p, direction)) continue;
-    if (in) clip_left_of(*in, p, direction, *out);
-    else clip_left_of(UntaggedView{a}, p, direction, *out);
+    if (in) clip_left_of(*in, p, direction, *out, edge);
+    else clip_left_of(UntaggedView{a}, p, direction, *out, edge);
     in = out;
     out = out == &first ? &second : &first;
     if (in->empty()) return *in;
@@ -229,7 +246,114 @@ const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, 
   return first;
 }
 
+// A cap of a convex CCW polygon read as tagged vertices: `count` consecutive vertices from `start` (cyclic),
+// closed by the chord from the last back to the first (whose tag is meaningless: an accepted result has no edge on
+// a chord). count == polygon size: the whole polygon.
+struct CapView {
+  std::span<const Vec2> points;
+  std::size_t start, count;
+  std::size_t size() const { return count; }
+  TaggedVertex operator[](std::size_t i) const {
+    std::size_t k = start + i;
+    if (k >= points.size()) k -= points.size();
+    return {points[k], false, static_cast<std::uint8_t>(k)};
+  }
+};
+
+bool arc_fits(std::size_t start, std::size_t count, std::size_t size) {
+  return start < size && count >= 3 && count <= size;
+}
+
+// True when every vertex of `polygon` lies strictly left of the directed line from `from` to `to`, beyond the side
+// test's round-off band.
+template <class Buffer>
+bool strictly_left_of(const Buffer& polygon, const Vec2& from, const Vec2& to) {
+  const Vec2 direction = to - from;
+  const double on_line = on_line_tolerance(from, direction);
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    if (!(cross(direction, polygon[i].point - from) > on_line)) return false;
+  return true;
+}
+
+// The overlap from the remembered caps KA ⊆ a and KB ⊆ b (docs/dem.md, "Overlap from the remembered arcs"): clips KA
+// by KB's edges (not its chord). Lemma: if Q = KA ∩ KB has positive area and lies strictly inside both chords,
+// then Q = a ∩ b (a boundary point of Q is then on the outline of a or of b, so Q cannot be left inside a ∩ b,
+// which is convex). Returns null when the caps do not fit or the lemma's condition fails.
+template <class Buffer>
+const Buffer* clip_caps(std::span<const Vec2> a, std::span<const Vec2> b, const OverlapArcs& arcs, Buffer& first,
+                        Buffer& second) {
+  const std::size_t n = a.size(), m = b.size();
+  const std::size_t a_start = arcs.first_start, a_count = arcs.first_count;
+  const std::size_t b_start = arcs.second_start, b_count = arcs.second_count;
+  if (!arc_fits(a_start, a_count, n) || !arc_fits(b_start, b_count, m)) return nullptr;
+  // KB's edges: edge k of the cap joins its vertex k to k + 1 (count − 1 edges; all m when KB is the whole of b).
+  // They are taken from the cap's second edge on: with one extension edge on each side (OverlapArcs) the cutting
+  // edges come first, and the later passes work on the small cut polygon.
+  const std::size_t edges = b_count == m ? m : b_count - 1;
+  const Buffer* in = nullptr;
+  Buffer* out = &first;
+  for (std::size_t k = 0, e = edges > 1 ? 1 : 0; k < edges; ++k, e = e + 1 < edges ? e + 1 : 0) {
+    std::size_t j = b_start + e;
+    if (j >= m) j -= m;
+    const std::size_t j_next = j + 1 < m ? j + 1 : 0;
+    const Vec2 direction = b[j_next] - b[j];
+    if (in) clip_left_of(*in, b[j], direction, *out, static_cast<std::uint8_t>(j));
+    else clip_left_of(CapView{a, a_start, a_count}, b[j], direction, *out, static_cast<std::uint8_t>(j));
+    in = out;
+    out = out == &first ? &second : &first;
+    if (in->size() < 3) return nullptr;
+  }
+  const auto vertex = [](std::span<const Vec2> p, std::size_t start, std::size_t k) -> const Vec2& {
+    return p[start + k < p.size() ? start + k : start + k - p.size()];
+  };
+  if (a_count < n && !strictly_left_of(*in, vertex(a, a_start, a_count - 1), a[a_start])) return nullptr;
+  if (b_count < m && !strictly_left_of(*in, vertex(b, b_start, b_count - 1), b[b_start])) return nullptr;
+  return in;
+}
+
+// A run of edges [begin, end] (cyclic, inclusive) of an outline of `size` vertices as a cap for the next step:
+// the run's vertices, plus one more on each side when the run is a single edge (a single edge is not a cap), or
+// the whole polygon when that is as large.
+void run_as_cap(std::size_t begin, std::size_t end, std::size_t size, std::uint8_t& start, std::uint8_t& count) {
+  const std::size_t run_edges = (end >= begin ? end - begin : end + size - begin) + 1;
+  std::size_t cap_start = begin, cap_count = run_edges + 1;
+  if (run_edges == 1) {
+    cap_start = begin == 0 ? size - 1 : begin - 1;
+    cap_count = 4;
+  }
+  if (cap_count >= size) {
+    cap_start = 0;
+    cap_count = size;
+  }
+  start = static_cast<std::uint8_t>(cap_start);
+  count = static_cast<std::uint8_t>(cap_count);
+}
+
+// The arcs of an overlap with its run ends; none unless it has exactly two crossings (one run of each outline).
+OverlapArcs arcs_of(const OverlapMeasures& overlap, const RunEnds& runs, std::size_t n, std::size_t m) {
+  OverlapArcs arcs;
+  if (overlap.empty() || overlap.crossing_count != 2) return arcs;
+  run_as_cap(runs.first_begin, runs.first_end, n, arcs.first_start, arcs.first_count);
+  run_as_cap(runs.second_begin, runs.second_end, m, arcs.second_start, arcs.second_count);
+  return arcs;
+}
+
 }  // namespace
+
+OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> b, const RigidMotion& first,
+                                 const RigidMotion& second, OverlapArcs& arcs) {
+  if (a.size() > kMaxVertices || b.size() > kMaxVertices)
+    throw std::length_error("overlap_measures: polygons with more than kMaxVertices vertices");
+  FixedBuffer buffer_1, buffer_2;
+  const FixedBuffer* clipped = clip_caps(a, b, arcs, buffer_1, buffer_2);
+  OverlapMeasures result;
+  RunEnds runs;
+  if (clipped) result = measure(*clipped, first, second, &runs);
+  result.from_arcs = clipped && !result.empty();  // the lemma needs a positive area
+  if (!result.from_arcs) result = measure(clip_by_polygon(a, b, buffer_1, buffer_2), first, second, &runs);
+  arcs = arcs_of(result, runs, a.size(), b.size());
+  return result;
+}
 
 Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b) {
   if (a.size() > kMaxVertices || b.size() > kMaxVertices)
@@ -243,7 +367,7 @@ Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_l
     throw std::length_error("half_plane_overlap: polygon with more than kMaxVertices vertices");
   FixedBuffer clipped;
   // The inner side (x − p)·n ≤ 0 is the left of the direction perp(n): cross(perp(n), x − p) = −n·(x − p).
-  clip_left_of(UntaggedView{polygon}, point_on_line, perp(outward_normal), clipped);
+  clip_left_of(UntaggedView{polygon}, point_on_line, perp(outward_normal), clipped, 0);
   return finish(clipped);
 }
 
@@ -261,7 +385,7 @@ OverlapMeasures half_plane_overlap_measures(std::span<const Vec2> polygon, const
   if (polygon.size() > kMaxVertices)
     throw std::length_error("half_plane_overlap_measures: polygon with more than kMaxVertices vertices");
   FixedBuffer clipped;
-  clip_left_of(UntaggedView{polygon}, point_on_line, perp(outward_normal), clipped);
+  clip_left_of(UntaggedView{polygon}, point_on_line, perp(outward_normal), clipped, 0);
   return measure(clipped, first, second);
 }
 
@@ -282,7 +406,7 @@ double overlap_area_rate(const Overlap& overlap, const RigidMotion& first, const
 Polygon clip_half_plane(std::span<const Vec2> polygon, const Vec2& point_on_line, const Vec2& outward_normal) {
   std::vector<TaggedVertex> work, spare;
   load(polygon, work);
-  clip_left_of(work, point_on_line, perp(outward_normal), spare);
+  clip_left_of(work, point_on_line, perp(outward_normal), spare, 0);
   Polygon out;
   if (spare.size() < 3) return out;
   for (const TaggedVertex& v : spare) out.push_back(v.point);

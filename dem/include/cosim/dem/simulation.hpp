@@ -6,6 +6,8 @@
 // the predicted state (particle pairs, then walls) + gravity + external loads → correct → blow-up check.
 // The per-contact history (previous overlap area for dA/dt, tangential spring) is a vector sorted by the pair
 // key, rebuilt every step from the live contacts by a merge with the previous one; an opened contact is dropped.
+// A particle pair's history also keeps where its overlap lay on the two outlines (geometry::OverlapArcs), from
+// which the next overlap is derived when that is provably exact (docs/dem.md).
 
 #include "cosim/dem/contact_law.hpp"
 #include "cosim/dem/gear.hpp"
@@ -13,6 +15,7 @@
 #include "cosim/dem/parameters.hpp"
 #include "cosim/dem/particle.hpp"
 #include "cosim/dem/walls.hpp"
+#include "cosim/geometry/intersection.hpp"
 
 #include <array>
 #include <cstdint>
@@ -93,12 +96,18 @@ class Simulation {
   Vec2 centre_of_mass() const;
   /// Sum of the contacts over all steps so far (for contacts per second).
   std::int64_t contacts_evaluated() const { return contacts_evaluated_; }
+  /// Particle–particle overlaps computed from the remembered arcs (geometry::overlap_measures) since this object
+  /// was made: the rest took the full clip. A diagnostic, not part of the state.
+  std::int64_t overlaps_from_arcs() const { return overlaps_from_arcs_; }
+  /// All particle–particle overlaps (non-empty) evaluated since this object was made. A diagnostic.
+  std::int64_t pair_overlaps() const { return pair_overlaps_; }
 
  private:
   struct ContactHistory {
     std::uint64_t key;  ///< first·2³² + second, walls as first = N + wall index
     double area;        ///< overlap area of the last evaluation, m²
     double spring;      ///< tangential spring force, N/m
+    geometry::OverlapArcs arcs;  ///< where the overlap lay on the two outlines (pairs; empty for walls)
   };
 
   void update_world_outlines();
@@ -119,6 +128,7 @@ class Simulation {
   double time_ = 0.0;
   std::int64_t step_count_ = 0;
   std::int64_t contacts_evaluated_ = 0;
+  std::int64_t overlaps_from_arcs_ = 0, pair_overlaps_ = 0;
 
   std::vector<Particle> particles_;
   std::vector<Nordsieck> state_;

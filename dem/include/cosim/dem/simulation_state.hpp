@@ -29,6 +29,10 @@ struct ContactMemory {
   std::uint64_t key = 0;
   double area = 0.0;    ///< overlap area of the last evaluation, m² (the backward-difference dA/dt)
   double spring = 0.0;  ///< tangential spring force of eq. (3), N/m, after the Coulomb cut-off
+  /// Where a particle pair's overlap lay on the two outlines (empty for walls): the next overlap is computed
+  /// from these caps when that is provably exact, else by the full clip. The two differ by round-off only, so
+  /// they are state: a restore without them would not repeat the steps to the bit. Any value is safe.
+  geometry::OverlapArcs arcs{};
 };
 
 struct SimulationState {

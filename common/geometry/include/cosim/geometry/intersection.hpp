@@ -10,6 +10,7 @@
 #include <boost/container/static_vector.hpp>
 
 #include <array>
+#include <cstdint>
 
 namespace cosim::geometry {
 
@@ -69,7 +70,19 @@ struct OverlapMeasures {
   double area_rate = 0.0;                 ///< dA/dt, m²/s, as overlap_area_rate with the two motions given
   std::size_t crossing_count = 0;         ///< as Overlap::crossings.size()
   std::array<Vec2, 2> crossings{};        ///< the first two crossings in the overlap's CCW order (if that many)
+  bool from_arcs = false;                 ///< computed from the remembered OverlapArcs (else by the full clip)
   bool empty() const { return !(area > 0.0); }
+};
+
+/// Where the overlap of two convex CCW polygons lay on each outline, remembered by a persisting contact from one
+/// step to the next: on each polygon a *cap*, `count` consecutive vertices from `start` (cyclic), i.e. the
+/// sub-polygon cut off by the chord from its last vertex back to its first (count = the vertex count: the whole
+/// polygon). Zero counts: nothing remembered. Any value is safe: caps that do not fit the polygons, or do not
+/// contain the overlap, are detected and the full clip is used.
+struct OverlapArcs {
+  std::uint8_t first_start = 0, first_count = 0;    ///< cap of the first polygon (a)
+  std::uint8_t second_start = 0, second_count = 0;  ///< cap of the second polygon (b)
+  friend bool operator==(const OverlapArcs&, const OverlapArcs&) = default;
 };
 
 /// Overlap of two convex CCW polygons, each with at most kMaxVertices vertices. No heap allocation.
@@ -82,6 +95,14 @@ Overlap half_plane_overlap(std::span<const Vec2> polygon, const Vec2& point_on_l
 /// overlap_of(a, b) reduced to its measures, with dA/dt for a moving with `first` and b with `second`.
 OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> b, const RigidMotion& first,
                                  const RigidMotion& second);
+/// overlap_measures from the caps remembered in `arcs` when they provably give a ∩ b (the caps KA ⊆ a, KB ⊆ b are
+/// intersected; the result is accepted when it has positive area and lies strictly inside both chords, beyond
+/// the side test's round-off band: then KA ∩ KB = a ∩ b), else by the full clip; `from_arcs` says which. `arcs` is
+/// then updated to the caps of this overlap (each outline's run of overlap edges; a single edge widened by one
+/// vertex on each side), or cleared when the overlap is empty or has other than two crossings. Equal to the
+/// full clip up to round-off (docs/dem.md); a function of (a, b, arcs), so callers keep `arcs` in their state.
+OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> b, const RigidMotion& first,
+                                 const RigidMotion& second, OverlapArcs& arcs);
 /// half_plane_overlap reduced to its measures; the half plane (a wall) is the second body and moves with `second`.
 OverlapMeasures half_plane_overlap_measures(std::span<const Vec2> polygon, const Vec2& point_on_line,
                                             const Vec2& outward_normal, const RigidMotion& first,
