@@ -4,6 +4,7 @@ add_library(cosim_coupler
   src/coupled_checkpoint.cpp
   src/coupled_run.cpp
   src/fluid_load_schedule.cpp
+  src/fluid_step_policy.cpp
   src/interface_relaxation.cpp
   src/run_command.cpp
   src/run_recorder.cpp

@@ -60,6 +60,7 @@ void CoupledRun::set_up() {
   states_ = dem_setup_.initial;
   walls_ = dem_setup_.walls;
   time_ = dem_setup_.start_time;
+  policy_.emplace(scenario_, dem_setup_.dt);
   observer_.on_setup(dem_setup_);
   load_scale_.clear();
   for (const auto& p : dem_setup_.particles) {
@@ -168,15 +169,32 @@ void CoupledRun::dem_steps(std::uint32_t substeps, std::vector<wire::Load> loads
   step_ += substeps;
 }
 
+std::uint64_t CoupledRun::step_of(double time) const {
+  return static_cast<std::uint64_t>(std::llround(time / dem_setup_.dt));
+}
+
+std::uint64_t CoupledRun::next_solve_step() const {
+  const std::uint64_t latest = step_of(schedule_.latest()->time);
+  const std::uint64_t span =
+      schedule_.previous() ? latest - step_of(schedule_.previous()->time) : policy_->first_span();
+  return latest + policy_->span_after(latest, span);
+}
+
+void CoupledRun::solve_fluid() {
+  const std::uint64_t span = schedule_.empty() ? policy_->first_span() : step_ - step_of(schedule_.latest()->time);
+  accept_fluid(fluid_step(false, static_cast<double>(span) * dem_setup_.dt));
+}
+
 std::uint32_t CoupledRun::steps_in_request() const {
   if (!fluid_) return 1;
-  const auto k = static_cast<std::uint64_t>(every_);
   const double dt = dem_setup_.dt;
   // Steps left to the end time (the last one within half a step of it).
   const auto left = static_cast<std::uint64_t>(std::max(1.0, std::floor((dem_setup_.end_time - time_) / dt + 0.5)));
+  const std::uint64_t next = next_solve_step();
+  const std::uint64_t to_next = next > step_ ? next - step_ : 1;
   if (scenario_.coupling.scheme == scenario::CouplingScheme::implicit_iterated)
-    return static_cast<std::uint32_t>(std::min(k, left));  // a coupled step is one fluid step: never cut for output
-  const std::uint64_t to_solve = std::min(k - step_ % k, left);
+    return static_cast<std::uint32_t>(std::min(to_next, left));  // a coupled step is one fluid step: never cut
+  const std::uint64_t to_solve = std::min(to_next, left);
   for (std::uint64_t m = 1; m < to_solve; ++m) {
     const double t = time_ + static_cast<double>(m) * dt;
     if (observer_.frame_due(step_ + m, t, t >= dem_setup_.end_time - 0.5 * dt)) return static_cast<std::uint32_t>(m);
@@ -190,7 +208,8 @@ void CoupledRun::advance() {
   } else if (scenario_.coupling.scheme == scenario::CouplingScheme::implicit_iterated) {
     advance_implicit(steps_in_request());
   } else {
-    if (step_ % static_cast<std::uint64_t>(every_) == 0 && step_ > 0) solve_fluid();
+    // >=: a restart with another policy may find the solve step behind it; it then solves at once.
+    if (step_ > 0 && step_ >= next_solve_step()) solve_fluid();
     const auto substeps = steps_in_request();
     dem_steps(substeps, schedule_.loads_at(time_ + dem_setup_.dt), schedule_.slopes(), false);
   }

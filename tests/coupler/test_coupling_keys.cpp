@@ -55,5 +55,30 @@ TEST(CouplingKeys, BadValuesNameFileLineColumnAndKey) {
             "test.yaml:7:12: coupling.max_iterations: must be an integer >= 1, got 0");
 }
 
+// The fluid-step policy's keys (fluid_step_policy.hpp): defaults, round trip, and their errors.
+TEST(CouplingKeys, PulseWindowKeysHaveDefaultsAndSurviveTheResolvedYaml) {
+  const auto defaults = parse_scenario(kBase, "test.yaml");
+  EXPECT_EQ(defaults.coupling.every_in_pulse, 1);
+  EXPECT_EQ(defaults.coupling.pulse_lead, 0.0);
+  EXPECT_EQ(defaults.coupling.pulse_tail, 1.0e-3);
+  const auto s = parse_scenario(
+      kBase + "coupling: {every: 10, every_in_pulse: 2, pulse_lead: 1.0e-4, pulse_tail: 2.5e-3}\n", "test.yaml");
+  EXPECT_EQ(s.coupling.every_in_pulse, 2);
+  EXPECT_EQ(s.coupling.pulse_lead, 1.0e-4);
+  EXPECT_EQ(s.coupling.pulse_tail, 2.5e-3);
+  EXPECT_EQ(parse_scenario(s.resolved_yaml, "test.yaml").coupling, s.coupling);
+}
+
+TEST(CouplingKeys, BadPulseWindowKeysNameFileLineColumnAndKey) {
+  EXPECT_EQ(error_of("coupling: {every_in_pulse: 0}\n"),
+            "test.yaml:7:12: coupling.every_in_pulse: must be an integer >= 1, got 0");
+  EXPECT_EQ(error_of("coupling: {every: 4, every_in_pulse: 5}\n"),
+            "test.yaml:7:22: coupling.every_in_pulse: must be <= coupling.every (4), got 5");
+  EXPECT_EQ(error_of("coupling: {pulse_lead: -1.0e-4}\n"),
+            "test.yaml:7:12: coupling.pulse_lead: must be >= 0, got -1.0e-4");
+  EXPECT_EQ(error_of("coupling: {pulse_tail: soon}\n"),
+            "test.yaml:7:12: coupling.pulse_tail: expected a number, got 'soon'");
+}
+
 }  // namespace
 }  // namespace cosim::scenario

@@ -188,11 +188,19 @@ Coupling read_coupling(const Value* value, const ReadContext& context) {
   Coupling coupling;
   if (value == nullptr) return coupling;
   static constexpr std::string_view kKeys[] = {
-      "every",          "forces",           "scheme",       "tolerance",     "max_iterations",
+      "every",          "every_in_pulse",   "pulse_lead",   "pulse_tail",
+      "forces",           "scheme",       "tolerance",     "max_iterations",
       "timeout",      "fluid_solver",  "drag_coefficient",
       "dem_executable", "fluid_executable", "dem_endpoint", "fluid_endpoint", "curve_keys", "max_message_bytes"};
   const Map map = value->map(kKeys);
   if (const auto every = map.find("every")) coupling.every = read_int_at_least(*every, 1);
+  if (const auto in_pulse = map.find("every_in_pulse")) {
+    coupling.every_in_pulse = read_int_at_least(*in_pulse, 1);
+    if (coupling.every_in_pulse > coupling.every)
+      in_pulse->fail("must be <= coupling.every (" + std::to_string(coupling.every) + "), got " + in_pulse->text());
+  }
+  if (const auto lead = map.find("pulse_lead")) coupling.pulse_lead = read_non_negative(*lead);
+  if (const auto tail = map.find("pulse_tail")) coupling.pulse_tail = read_non_negative(*tail);
   if (const auto forces = map.find("forces")) {
     coupling.forces = read_choice<CouplingForces>(
         *forces, {{"hold", CouplingForces::hold}, {"extrapolate", CouplingForces::extrapolate}});

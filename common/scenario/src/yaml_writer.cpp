@@ -100,6 +100,9 @@ void write_fluid(YAML::Emitter& out, const Fluid& fluid) {
 void write_coupling(YAML::Emitter& out, const Coupling& coupling) {
   out << YAML::Key << "coupling" << YAML::Value << YAML::BeginMap;
   write_text(out, "every", std::to_string(coupling.every));
+  write_text(out, "every_in_pulse", std::to_string(coupling.every_in_pulse));
+  write_number(out, "pulse_lead", coupling.pulse_lead);
+  write_number(out, "pulse_tail", coupling.pulse_tail);
   write_text(out, "forces", to_string(coupling.forces));
   write_text(out, "scheme", to_string(coupling.scheme));
   write_number(out, "tolerance", coupling.tolerance);

@@ -1,7 +1,8 @@
 // The coupled time loop (issue #5): a DEM and optionally a fluid, both only through cosim.proto.
 //
-// Staggering (docs/coupling.md has the message sequence): with the DEM at t_n = n·dt and a fluid solve due
-// (n mod k = 0, k = coupling.every, dt_f = k·dt),
+// Staggering (docs/coupling.md has the message sequence): with the DEM at t_n = n·dt and a fluid solve due at
+// n (the solve steps and the fluid step dt_f = (n − n_prev)·dt come from fluid_step_policy.hpp: k = coupling.every
+// DEM steps per fluid step, coupling.every_in_pulse in pulse windows, ramped in between),
 //   1. fluid: StepRequest{time = t_n − dt_f, dt = dt_f, states X^n, V^n, walls W(t_n)} -> loads F(t_n);
 //   2. DEM:   StepRequest{time = t_n, dt, loads F̃(t_{n+1})} -> states X^{n+1}, V^{n+1}, walls W(t_{n+1}),
 // where F̃ is held or extrapolated from the last two fluid solutions (fluid_load_schedule.hpp). The fluid is at
@@ -20,6 +21,7 @@
 
 #include "cosim/coupler/coupled_run_state.hpp"
 #include "cosim/coupler/fluid_load_schedule.hpp"
+#include "cosim/coupler/fluid_step_policy.hpp"
 #include "cosim/coupler/interface_relaxation.hpp"
 #include "cosim/coupler/run_observer.hpp"
 #include "cosim/coupler/solver_link.hpp"
@@ -27,6 +29,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace cosim::coupler {
@@ -91,7 +94,13 @@ class CoupledRun {
   void set_up();
   /// Records a fluid solution at the current time as the latest one.
   void accept_fluid(wire::StepReply reply);
-  void solve_fluid() { accept_fluid(fluid_step(false, every_ * dem_setup_.dt)); }
+  /// The fluid step to the current DEM step from the last solve (the policy's first span for the first solve).
+  void solve_fluid();
+  /// The DEM step of the next fluid solve: a pure function of the load schedule's two solve times (so a restart
+  /// needs nothing new) and the policy. @pre a fluid and one solve done.
+  std::uint64_t next_solve_step() const;
+  /// The DEM step index of a solve time (t = n·dt; runs start at t = 0).
+  std::uint64_t step_of(double time) const;
   /// One DEM request for `substeps` steps; the m-th has the load loads + (m − 1)·dt·slopes. Updates the state.
   void dem_steps(std::uint32_t substeps, std::vector<wire::Load> loads, std::vector<wire::Load> slopes, bool repeat);
   /// DEM steps until the next fluid solve or output frame, whichever is first (at least 1).
@@ -106,6 +115,7 @@ class CoupledRun {
   RunObserver& observer_;
   int every_;
   FluidLoadSchedule schedule_;
+  std::optional<FluidStepPolicy> policy_;  ///< made in set_up (needs the DEM's dt)
 
   wire::Setup dem_setup_;
   std::vector<wire::ParticleState> states_;

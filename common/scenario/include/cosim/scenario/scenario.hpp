@@ -197,7 +197,14 @@ struct Endpoint {
 
 /// coupling: how the coupler joins the DEM and the fluid. Every key has a default, so this is always present.
 struct Coupling {
-  int every = 1;                                 ///< fluid solve every this many DEM steps (>= 1, default 1)
+  int every = 1;                                 ///< fluid solve every this many DEM steps (>= 1, default 1);
+                                                 ///< with tapping: the fluid step between pulses
+  /// With tapping: DEM steps per fluid solve in each pulse window [pulse start − pulse_lead, pulse end +
+  /// pulse_tail] ([1, every], default 1); the fluid step ramps from it to `every` by at most 2× per step
+  /// (coupler/include/cosim/coupler/fluid_step_policy.hpp, docs/coupling.md "The fluid-step policy")
+  int every_in_pulse = 1;
+  double pulse_lead = 0.0;     ///< s before each pulse start where the pulse window begins (>= 0, default 0)
+  double pulse_tail = 1.0e-3;  ///< s after each pulse end where the pulse window ends (>= 0, default 1e-3)
   CouplingForces forces = CouplingForces::hold;  ///< fluid forces between solves: held or linearly extrapolated
   /// explicit: one fluid and one DEM solve per coupled step; implicit: Aitken-relaxed sub-iterations of both until
   /// the loads agree to `tolerance` (docs/coupling.md)

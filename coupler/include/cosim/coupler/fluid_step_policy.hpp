@@ -1,0 +1,60 @@
+// The fluid-step policy (issue #5): how many DEM steps each fluid step spans, as a pure function of the DEM step
+// of a fluid solve, the span of the fluid step that ended there, and the scenario (tapping, output, coupling).
+// No state of its own: a restart recomputes it from the load schedule's two solve times (checkpointed anyway).
+//
+// In DEM steps n (t_n = n·dt; runs start at t = 0), with k_in = coupling.every_in_pulse, K = coupling.every:
+//   pulse window i = [a_i, b_i), a_i = floor((t_pulse,i − pulse_lead)/dt), b_i = ceil((t_pulse,i + duration +
+//   pulse_tail)/dt): every fluid step inside spans k_in DEM steps;
+//   outside, a fluid step starting at a solve step n, after one of L_prev steps, spans at most
+//     C = min(K, 2·L_prev, D(n)), D(n) = the largest k_in·2^m <= (e + k_in)/2, e = a_next − n
+//   (the ramp-down: halving spans still reach a_next; the 2·L_prev cap is the ramp-up after a window);
+//   and every fluid step ends at or before the next edge E(n) (a window start or end, an output frame at a
+//   multiple of output.interval; not the end time, so a run stopped early solves where the long run does): the
+//   span is floor(d / ceil(d / C)), d = E(n) − n: the d steps to the edge in the fewest spans <= C, equal
+//   to within one step.
+// So the step ratio r = L_new/L_prev <= 2 < 1 + √2, the bound of zero-stability of variable-step BDF2
+// (docs/coupling.md, "The fluid-step policy"); decreases (r < 1) are always zero-stable.
+// Without tapping (or with k_in = K) every fluid step spans K DEM steps but for the cuts at output frames.
+#pragma once
+
+#include "cosim/scenario/scenario.hpp"
+
+#include <cstdint>
+#include <optional>
+
+namespace cosim::coupler {
+
+/// A pulse window in DEM steps: [begin, end).
+struct StepWindow {
+  std::uint64_t begin = 0;
+  std::uint64_t end = 0;
+};
+
+class FluidStepPolicy {
+ public:
+  /// The largest ratio of two consecutive fluid steps the policy makes (< 1 + √2, zero-stability of BDF2).
+  static constexpr std::uint64_t kMaxStepRatio = 2;
+
+  /// @param dt the DEM step, s (> 0).
+  FluidStepPolicy(const scenario::Scenario& scenario, double dt);
+
+  /// DEM steps spanned by the first fluid step (the impulsive start at t = 0).
+  std::uint64_t first_span() const { return span_after(0, 0); }
+  /// DEM steps from the solve at `solve_step` to the next one; `previous_span` = DEM steps of the fluid step
+  /// that ended at `solve_step` (0: none, the first solve).
+  std::uint64_t span_after(std::uint64_t solve_step, std::uint64_t previous_span) const;
+
+  /// The pulse window containing step n, or else the first one after it; none after the last pulse.
+  std::optional<StepWindow> window_at_or_after(std::uint64_t n) const;
+  /// The first window start, window end or output frame step after n (none: no edge ahead).
+  std::optional<std::uint64_t> next_edge(std::uint64_t n) const;
+
+ private:
+  double dt_;
+  std::uint64_t every_, every_in_pulse_;
+  double pulse_lead_, pulse_tail_;
+  std::optional<scenario::Tapping> tapping_;  ///< absent or k_in = K: no windows
+  double frame_interval_;                     ///< s, output.interval
+};
+
+}  // namespace cosim::coupler
