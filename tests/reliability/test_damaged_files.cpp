@@ -12,6 +12,11 @@
 #include <filesystem>
 #include <string>
 #include <unistd.h>
+#include <sys/wait.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <vector>
 
 namespace {
 
@@ -57,6 +62,34 @@ TEST(DamagedFiles, AVariableLengthStringLongerThanTheFileIsRefusedBeforeItIsRead
     EXPECT_NE(what.find(path.string() + ": /scenario: the string's stored length of 3221225472 bytes exceeds the "
                         "file's size of "), std::string::npos) << what;
   }
+  fs::remove(path);
+}
+
+// A writer killed (SIGKILL) after creating its file and adding groups, attributes and a dataset, before any flush
+// of its own: the file opens with libhdf5 (and h5dump reads it), empty. Before H5File::create flushed the new file,
+// its superblock claimed 2048 bytes of which 108 were on disk, and every reader refused it as truncated ("eof =
+// 108, stored_eof = 2048"): 3 of 100 random kills of `dem run` in session 4 landed there.
+TEST(KilledWriter, AFileKilledBeforeItsFirstFlushOpensEmpty) {
+  const fs::path path = fs::temp_directory_path() / ("cosim_killed_unflushed_" + std::to_string(::getpid()) + ".h5");
+  fs::remove(path);
+  const pid_t writer = ::fork();
+  ASSERT_GE(writer, 0);
+  if (writer == 0) {
+    auto file = cosim::output::H5File::create(path, cosim::output::OverwritePolicy::kRefuse);
+    file.create_group("/particles");
+    file.set_attribute("/", "program", "a killed writer");
+    const std::vector<double> values(1000, 1.0);
+    file.write_dataset("/particles/mass", values, {values.size()});
+    ::raise(SIGKILL);  // no flush, no close: the state a kill before the first output step leaves
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(writer, &status, 0), writer);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(file, 0) << path << " (" << fs::file_size(path) << " bytes) does not open";
+  if (file >= 0) H5Fclose(file);
+  const std::string dump = "h5dump '" + path.string() + "' > /dev/null 2>&1";
+  EXPECT_EQ(std::system(dump.c_str()), 0) << dump;
   fs::remove(path);
 }
 

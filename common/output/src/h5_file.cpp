@@ -93,6 +93,12 @@ H5File H5File::create(const std::filesystem::path& path, OverwritePolicy policy)
     }
     throw OutputError(path.string() + ": cannot create HDF5 file: " + hdf5_reason());
   }
+  // H5Fcreate writes a superblock whose end-of-file address (2048: the metadata aggregator's first block) lies past
+  // the bytes it writes (108): a process killed before its first flush left a file every reader refuses as
+  // "truncated" (measured: 3 of 100 random SIGKILLs of `dem run`, docs/reliability.md). Flushed at once, the file
+  // is a valid empty HDF5 file from here on.
+  if (H5Fflush(file.get(), H5F_SCOPE_LOCAL) < 0)
+    throw OutputError(path.string() + ": cannot flush the new HDF5 file: " + hdf5_reason());
   return H5File(std::move(file), path, true);
 }
 
