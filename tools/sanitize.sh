@@ -61,11 +61,13 @@ if [ "$fuzz" -eq 1 ]; then
     log="$findings/$name.log"
     extra=()
     if [ "$name" = fuzz_run_file ]; then
-      # Open findings 2 and 6 of docs/reliability.md are inside libhdf5 (a ~9 kB leak; a 2^63-byte malloc in
-      # H5C_protect on a damaged metadata entry, which ASan aborts on where a plain malloc returns NULL and the
-      # reader reports the damaged file). Until they are handled, CI only replays this harness's corpus (the
+      # Findings 2 and 6 of docs/reliability.md are inside libhdf5 (a ~9 kB leak; a 2^63-byte malloc in
+      # H5C_protect). Since session 4 the programs and this harness read such a file in a child process first
+      # (output/foreign_file_guard.hpp), so they no longer reach this process; but the harness's 11-minute run by
+      # hand (1,435 inputs, no crash, no per-input leak) ended with a 424-byte leak inside libhdf5 at exit, not yet
+      # explained. Until a 10-minute run is clean, CI only replays this harness's corpus (the
       # fuzz_run_file_corpus test of the suite above); the timed run is a manual step (docs/reliability.md).
-      echo "sanitize: $name: corpus replay only (open libhdf5 findings 2 and 6)"
+      echo "sanitize: $name: corpus replay only (docs/reliability.md, fuzz_run_file)"
       continue
     fi
     echo "sanitize: $name for ${fuzz_seconds} s"
