@@ -160,7 +160,6 @@ OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const R
   Vec2 normal = Vec2::Zero();
   double rate = 0.0;
   bool incoming = clipped[n - 1].edge_on_second;
-  std::uint8_t incoming_edge = clipped[n - 1].edge;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& p = clipped[k].point;
     const Vec2& q = clipped[k + 1 < n ? k + 1 : 0].point;
@@ -168,13 +167,15 @@ OverlapMeasures measure(const Buffer& clipped, const RigidMotion& first, const R
     if (incoming != on_second) {
       if (result.crossing_count < 2) {
         result.crossings[result.crossing_count] = p;
-        if (runs && on_second) *runs = {runs->first_begin, incoming_edge, clipped[k].edge, runs->second_end};
-        if (runs && !on_second) *runs = {clipped[k].edge, runs->first_end, runs->second_begin, incoming_edge};
+        if (runs) {  // a run of one outline ends at the edge before this vertex, the other's begins here
+          const std::uint8_t ending = clipped[k == 0 ? n - 1 : k - 1].edge, beginning = clipped[k].edge;
+          (on_second ? runs->first_end : runs->second_end) = ending;
+          (on_second ? runs->second_begin : runs->first_begin) = beginning;
+        }
       }
       ++result.crossing_count;
     }
     incoming = on_second;
-    incoming_edge = clipped[k].edge;
     const Vec2 d = q - p;
     const Vec2 outward(d.y(), -d.x());  // |outward| = edge length; outward for a CCW polygon
     if (!on_second) normal += outward;
@@ -296,12 +297,20 @@ const Buffer* clip_caps(std::span<const Vec2> a, std::span<const Vec2> b, const 
     std::size_t j = b_start + e;
     if (j >= m) j -= m;
     const std::size_t j_next = j + 1 < m ? j + 1 : 0;
+    const CapView cap{a, a_start, a_count};
+    // A pass with every vertex strictly inside would copy its input unchanged (the same bits): skipped.
+    if (in ? strictly_left_of(*in, b[j], b[j_next]) : strictly_left_of(cap, b[j], b[j_next])) continue;
     const Vec2 direction = b[j_next] - b[j];
     if (in) clip_left_of(*in, b[j], direction, *out, static_cast<std::uint8_t>(j));
-    else clip_left_of(CapView{a, a_start, a_count}, b[j], direction, *out, static_cast<std::uint8_t>(j));
+    else clip_left_of(cap, b[j], direction, *out, static_cast<std::uint8_t>(j));
     in = out;
     out = out == &first ? &second : &first;
     if (in->size() < 3) return nullptr;
+  }
+  if (!in) {  // KA lies inside KB
+    first.clear();
+    for (std::size_t k = 0; k < a_count; ++k) first.push_back(CapView{a, a_start, a_count}[k]);
+    in = &first;
   }
   const auto vertex = [](std::span<const Vec2> p, std::size_t start, std::size_t k) -> const Vec2& {
     return p[start + k < p.size() ? start + k : start + k - p.size()];
