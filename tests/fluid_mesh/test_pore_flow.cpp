@@ -90,6 +90,28 @@ TEST_P(Hydrostatics, ForceOnEachCoreIsItsBuoyancyAndTorqueVanishes) {
 INSTANTIATE_TEST_SUITE_P(OpenTopAndLid, Hydrostatics, ::testing::Values(false, true),
                          [](const auto& param_info) { return param_info.param ? "Lid" : "OpenTop"; });
 
+TEST(Hydrostatics, SemiImplicitResidualForcesFromTheBoundaryTrianglesAreTheBuoyancy) {
+  // The semi-implicit step assembles the forces' residuals at the final state from the boundary triangles only
+  // (docs/fluid.md, "Cost (session 4)"): the residual force is still the buoyancy −ρ g A and, about the centroid,
+  // the residual torque (true-stress form) vanishes, both to 1e-6, with the reused factorization of the runs.
+  PoreFlowConfig config = three_cores(false);
+  config.solver.linearization = Linearization::SemiImplicit;
+  config.solver.reuse.enabled = true;
+  PoreFlow flow(config, kPoses);
+  const std::vector<Eigen::Vector2d> v(3, Eigen::Vector2d::Zero());
+  const std::vector<double> omega(3, 0.0);
+  PoreFlowStep step;
+  for (int n = 0; n < 3; ++n) step = flow.advance(1e-3, kPoses, v, omega);
+  for (int i = 0; i < 3; ++i) {
+    const double buoyancy = kRho * kG * geometry::area(config.cores[static_cast<std::size_t>(i)]);  // N/m
+    const double radius = geometry::bounding_circle(config.cores[static_cast<std::size_t>(i)]).radius;
+    const SurfaceForces& f = step.forces[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(f.residual.x(), 0, 1e-6 * buoyancy) << "core " << i;
+    EXPECT_NEAR(f.residual.y(), buoyancy, 1e-6 * buoyancy) << "core " << i;
+    EXPECT_NEAR(f.torque_residual, 0, 1e-6 * buoyancy * radius) << "core " << i;
+  }
+}
+
 TEST(AppliedWallVelocities, TangentialKeepsOnlyEachWallsTangentialComponent) {
   const WallVelocities tapping{.floor = {1, 2}, .left = {3, 4}, .right = {5, 6}, .lid = {7, 8}};
   const WallVelocities t = applied_wall_velocities(tapping, WallVelocityPart::Tangential);

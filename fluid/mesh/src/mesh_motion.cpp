@@ -1,7 +1,9 @@
 // Rigid placement of hole nodes and the stiffened-Laplace extension to the interior (see mesh_motion.hpp).
 #include "cosim/fluid/mesh/mesh_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -39,41 +41,85 @@ struct MeshMotion::Impl {
   Eigen::SparseMatrix<double> k_ff, k_fb; // stiffness: free × free, free × all nodes (boundary columns used)
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   int factorizations = 0;
+  // Per triangle, 3 × 3 positions (row-major: local row i, column j at 3i + j) into k_ff's values (≥ 0) or,
+  // encoded as −2 − position, into k_fb's; −1 for a row that is not free. Fixed with the topology: a re-assembly
+  // is a scatter into the kept patterns, summing each entry in the triangle order setFromTriplets used.
+  std::vector<std::array<std::int64_t, 9>> scatter;
 
-  // Assembles k_ff and k_fb on positions x and factorizes k_ff (symbolic analysis on the first call only).
-  void assemble_and_factorize(std::span<const Eigen::Vector2d> x) {
+  // ∇λ_i of triangle t on positions x, times 2A (b_i = y_j − y_k, c_i = x_k − x_j; i, j, k cyclic), and the area.
+  struct P1Gradients { std::array<Eigen::Vector2d, 3> g; double area; };
+  P1Gradients gradients(const std::array<int, 3>& t, std::span<const Eigen::Vector2d> x) const {
+    const Eigen::Vector2d &p0 = x[t[0]], &p1 = x[t[1]], &p2 = x[t[2]];
+    P1Gradients r;
+    r.area = 0.5 * ((p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x());
+    if (!(r.area > 0)) throw std::runtime_error("MeshMotion: inverted triangle in the mesh being extended");
+    const std::array<Eigen::Vector2d, 3> p{p0, p1, p2};
+    for (int i = 0; i < 3; ++i) {
+      const auto &pj = p[(i + 1) % 3], &pk = p[(i + 2) % 3];
+      r.g[i] = Eigen::Vector2d(pj.y() - pk.y(), pk.x() - pj.x());
+    }
+    return r;
+  }
+
+  // The patterns of k_ff and k_fb and the scatter map (once per topology).
+  void build_patterns() {
     std::vector<Eigen::Triplet<double>> ff, fb;
     ff.reserve(9 * mesh.triangles.size());
     fb.reserve(6 * mesh.triangles.size());
-    for (const auto& t : mesh.triangles) {
-      const Eigen::Vector2d &p0 = x[t[0]], &p1 = x[t[1]], &p2 = x[t[2]];
-      const double area = 0.5 * ((p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x());
-      if (!(area > 0)) throw std::runtime_error("MeshMotion: inverted triangle in the mesh being extended");
-      // ∇λ_i = (b_i, c_i) / (2A) with b_i = y_j − y_k, c_i = x_k − x_j (i, j, k cyclic).
-      const std::array<Eigen::Vector2d, 3> p{p0, p1, p2};
-      std::array<Eigen::Vector2d, 3> g;
-      for (int i = 0; i < 3; ++i) {
-        const auto &pj = p[(i + 1) % 3], &pk = p[(i + 2) % 3];
-        g[i] = Eigen::Vector2d(pj.y() - pk.y(), pk.x() - pj.x());
-      }
-      // k ∫_T ∇λ_i·∇λ_j = (1/A) · A · g_i·g_j / (4A²) = g_i·g_j / (4A²).
-      const double scale = 1 / (4 * area * area);
+    for (const auto& t : mesh.triangles)
       for (int i = 0; i < 3; ++i) {
         const int row = free_index[t[i]];
         if (row < 0) continue;
         for (int j = 0; j < 3; ++j) {
-          const double value = scale * g[i].dot(g[j]);
           const int col = free_index[t[j]];
-          if (col >= 0) ff.emplace_back(row, col, value);
-          else fb.emplace_back(row, t[j], value);
+          if (col >= 0) ff.emplace_back(row, col, 0.0);
+          else fb.emplace_back(row, t[j], 0.0);
         }
       }
-    }
     const auto n_free = static_cast<Eigen::Index>(free_nodes.size());
     k_ff.resize(n_free, n_free);
     k_ff.setFromTriplets(ff.begin(), ff.end());
     k_fb.resize(n_free, static_cast<Eigen::Index>(mesh.nodes.size()));
     k_fb.setFromTriplets(fb.begin(), fb.end());
+    auto position = [](const Eigen::SparseMatrix<double>& a, int row, int col) {
+      const auto* rows = a.innerIndexPtr();
+      const auto* begin = rows + a.outerIndexPtr()[col];
+      const auto* end = rows + a.outerIndexPtr()[col + 1];
+      return static_cast<std::int64_t>(std::lower_bound(begin, end, row) - rows);
+    };
+    scatter.assign(mesh.triangles.size(), {});
+    for (std::size_t e = 0; e < mesh.triangles.size(); ++e) {
+      const auto& t = mesh.triangles[e];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const int row = free_index[t[i]], col = free_index[t[j]];
+          auto& pos = scatter[e][static_cast<std::size_t>(3 * i + j)];
+          pos = row < 0 ? -1 : col >= 0 ? position(k_ff, row, col) : -2 - position(k_fb, row, t[j]);
+        }
+    }
+  }
+
+  // Assembles k_ff and k_fb on positions x and factorizes k_ff (symbolic analysis on the first call only).
+  void assemble_and_factorize(std::span<const Eigen::Vector2d> x) {
+    if (scatter.empty()) build_patterns();
+    double* ff = k_ff.valuePtr();
+    double* fb = k_fb.valuePtr();
+    std::fill(ff, ff + k_ff.nonZeros(), 0.0);
+    std::fill(fb, fb + k_fb.nonZeros(), 0.0);
+    for (std::size_t e = 0; e < mesh.triangles.size(); ++e) {
+      const auto [g, area] = gradients(mesh.triangles[e], x);
+      // k ∫_T ∇λ_i·∇λ_j = (1/A) · A · g_i·g_j / (4A²) = g_i·g_j / (4A²).
+      const double scale = 1 / (4 * area * area);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const std::int64_t pos = scatter[e][static_cast<std::size_t>(3 * i + j)];
+          if (pos == -1) continue;
+          const double value = scale * g[i].dot(g[j]);
+          if (pos >= 0) ff[pos] += value;
+          else fb[-2 - pos] += value;
+        }
+    }
+    const auto n_free = static_cast<Eigen::Index>(free_nodes.size());
     if (n_free == 0) return;
     if (factorizations == 0) lu.analyzePattern(k_ff);
     lu.factorize(k_ff);
