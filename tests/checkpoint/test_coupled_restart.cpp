@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -89,12 +90,23 @@ void write(const fs::path& path, const std::string& text) { std::ofstream(path) 
 /// Whole run to its end; a run ended after `stop_steps` DEM steps (a multiple of coupling.every: an implicit
 /// coupled step is never cut for output, only by the end time) with --checkpoint; its restart to the end: the
 /// rows agree.
-void stop_and_restart(const fs::path& dir, int stop_steps) {
+void stop_and_restart(const fs::path& dir, std::int64_t stop_steps) {
   ASSERT_EQ(coupler("run s.yaml --out whole.h5 --log-level warn", dir), 0) << read_text(dir / "stderr.txt");
+  // The stop must be a request boundary of the uninterrupted run: since the fluid-step policy (b1e6d99) the
+  // coupled steps near a pulse are not multiples of coupling.every (… 98, 102, 106, 110 in the drag-law case), so
+  // the last /series step (one row per request) at or before the one asked for.
+  {
+    const std::vector<std::int64_t> whole_steps = H5File::open_read(dir / "whole.h5").read_int64s("/series/step");
+    std::int64_t boundary = 0;
+    for (const std::int64_t step : whole_steps)
+      if (step <= stop_steps) boundary = std::max(boundary, step);
+    EXPECT_GT(boundary, stop_steps - 8) << "no request ends near step " << stop_steps;
+    stop_steps = boundary;
+  }
   const double dt = H5File::open_read(dir / "whole.h5").double_attribute("/particles", "dt");
   std::ostringstream stop_option;
   stop_option.precision(17);
-  stop_option << (stop_steps + 0.25) * dt;  // finished() within half a step
+  stop_option << (static_cast<double>(stop_steps) + 0.25) * dt;  // finished() within half a step
   const std::string stop_end = stop_option.str();
   ASSERT_EQ(coupler("run s.yaml --set time.end=" + stop_end + " --out first.h5 --checkpoint stop.h5 --log-level warn", dir), 0)
       << read_text(dir / "stderr.txt");
@@ -114,7 +126,7 @@ void stop_and_restart(const fs::path& dir, int stop_steps) {
 
 class CoupledRestartDragLaw : public ::testing::TestWithParam<std::string> {};
 
-// Stopped at step 108 (7.9 ms), after the pulse, with the extrapolated loads' two samples and (implicit) the Aitken factor live.
+// Stopped at the request boundary at or before step 108 (7.9 ms; 106 under the fluid-step policy), after the pulse, with the extrapolated loads' two samples and (implicit) the Aitken factor live.
 TEST_P(CoupledRestartDragLaw, RunStoppedAtACheckpointAndRestartedWritesTheUninterruptedRowsBitForBit) {
   const fs::path dir = fresh_dir("drag_" + GetParam());
   write(dir / "s.yaml", drag_law_scenario(GetParam()));
