@@ -1,13 +1,13 @@
 # Narrow system, tapping of the whole boundary, immersed (paper Sec. 7.3, Fig. 11).
 #   build/bin/coupler run scenarios/paper/narrow-all-immersed.yaml
-#   (not run in full yet: 24,100 fluid steps; docs/reproduction.md has the first-pulse run and its command)
+#   (not run in full yet: 24,100 fluid steps; docs/reproduction.md has a one-tap run, time.end 0.41)
 # Amplitude 0.78 m/s: the dry wide bottom-tapped run then gives the paper's mean acceleration ratio (Sec. 6)
 # Γ̄ ≈ 17.3 in the lowest layer (calibration in docs/reproduction.md).
 # dt 1e-5 s (100 steps per pulse), the dt the packing was settled with: the run continues with its tangential
 # springs and overlap areas (not the predictor history: the density differs). Buoyancy acts on the cores only
 # (0.518 of the area), so at 6000 kg/m^3 the contacts carry 1.096x the dry load and the packing consolidates from
-# t = 0 (docs/reproduction.md). The first pulse at 0.01 s: the shock-front estimators take the pre-pulse motion
-# from the frames before it.
+# t = 0 (docs/reproduction.md); --set material.density=5518 leaves them exactly the dry load (no consolidation).
+# The first pulse at 0.01 s: the shock-front estimators take the pre-pulse motion from the frames before it.
 time:      {end: 2.41, dt: 1.0e-5}     # 6 taps
 box:       {width: 0.03, height: 0.3}
 gravity:   [0.0, -9.81]

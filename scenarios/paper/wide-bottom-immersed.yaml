@@ -6,8 +6,8 @@
 # dt 1e-5 s (100 steps per pulse), the dt the packing was settled with: the run continues with its tangential
 # springs and overlap areas (not the predictor history: the density differs). Buoyancy acts on the cores only
 # (0.518 of the area), so at 6000 kg/m^3 the contacts carry 1.096x the dry load and the packing consolidates from
-# t = 0 (docs/reproduction.md). The first pulse at 0.01 s: the shock-front estimators take the pre-pulse motion
-# from the frames before it.
+# t = 0 (docs/reproduction.md); --set material.density=5518 leaves them exactly the dry load (no consolidation).
+# The first pulse at 0.01 s: the shock-front estimators take the pre-pulse motion from the frames before it.
 time:      {end: 2.41, dt: 1.0e-5}     # 6 taps
 box:       {width: 0.06, height: 0.2}
 gravity:   [0.0, -9.81]
