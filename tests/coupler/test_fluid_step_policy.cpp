@@ -77,7 +77,9 @@ TEST(FluidStepPolicy, WindowsAtInPulseStepsRampsAtMostTwofoldAndNoStepStraddlesA
     EXPECT_LE(after, 12u);
     longest = std::max(longest, after);
     // After the first ramp, between frames 750 and 2250 (250 = 21 spans, 11 or 12 steps each): every 12, split.
-    if (solves[j] >= 750 && solves[j] < 2250) { EXPECT_TRUE(after == 11 || after == 12) << after << " at " << solves[j]; }
+    if (solves[j] >= 750 && solves[j] < 2250) {
+      EXPECT_TRUE(after == 11 || after == 12) << after << " at " << solves[j];
+    }
   }
   // The ramp out of the first window: 1, then 2, 4 (then cut at the frame step 750).
   EXPECT_TRUE(at.count(700) && at.count(702) && at.count(706)) << "ramp 1 -> 2 -> 4 after the window";
