@@ -60,16 +60,9 @@ if [ "$fuzz" -eq 1 ]; then
     rm -rf "$scratch" && mkdir -p "$scratch"
     log="$findings/$name.log"
     extra=()
-    if [ "$name" = fuzz_run_file ]; then
-      # Findings 2 and 6 of docs/reliability.md are inside libhdf5 (a ~9 kB leak; a 2^63-byte malloc in
-      # H5C_protect). Since session 4 the programs and this harness read such a file in a child process first
-      # (output/foreign_file_guard.hpp), so they no longer reach this process; but the harness's 11-minute run by
-      # hand (1,435 inputs, no crash, no per-input leak) ended with a 424-byte leak inside libhdf5 at exit, not yet
-      # explained. Until a 10-minute run is clean, CI only replays this harness's corpus (the
-      # fuzz_run_file_corpus test of the suite above); the timed run is a manual step (docs/reliability.md).
-      echo "sanitize: $name: corpus replay only (docs/reliability.md, fuzz_run_file)"
-      continue
-    fi
+    # fuzz_run_file reads each input in a child process first, as the programs do (findings 2 and 6 of
+    # docs/reliability.md, inside libhdf5, stay in that child); it is back in the timed runs since session 4
+    # (625 s by hand with these options: 2,021 inputs, clean).
     echo "sanitize: $name for ${fuzz_seconds} s"
     if ! "$harness" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" \
       -artifact_prefix="$findings/$name-" "$scratch" "$repo/tests/fuzz/corpus/${name#fuzz_}" > "$log" 2>&1; then

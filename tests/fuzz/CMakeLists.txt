@@ -22,7 +22,7 @@ cosim_add_fuzzer(NAME fuzz_wire_dem CORPUS wire_dem SOURCES fuzz_wire_dem.cpp LI
 cosim_add_fuzzer(NAME fuzz_wire_fluid CORPUS wire_fluid SOURCES fuzz_wire_fluid.cpp LIBS cosim::wire cosim::scenario)
 cosim_add_fuzzer(NAME fuzz_wire_coupler CORPUS wire_coupler SOURCES fuzz_wire_coupler.cpp
   LIBS cosim::wire cosim::coupler)
-cosim_add_fuzzer(NAME fuzz_run_file CORPUS run_file SOURCES fuzz_run_file.cpp LIBS cosim::output)
+cosim_add_fuzzer(NAME fuzz_run_file CORPUS run_file SOURCES fuzz_run_file.cpp LIBS cosim::output hdf5::hdf5)
 
 # Writes the wire seeds of corpus/wire_* (encoded valid messages); run by hand when cosim.proto changes:
 #   build-asan/bin/write_wire_seeds tests/fuzz/corpus

@@ -8,6 +8,7 @@
 #include "cosim/output/foreign_file_guard.hpp"
 #include "cosim/output/run_file.hpp"
 
+#include <hdf5.h>
 #include <sanitizer/common_interface_defs.h>
 #include <sanitizer/lsan_interface.h>
 #include <unistd.h>
@@ -16,6 +17,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+// libhdf5 keeps freed blocks in its own free lists (H5FL) and hands them out again without malloc: a block
+// allocated under leak checking and reused inside the unchecked re-read below would be reported as leaked there.
+// With the lists limited to nothing every free goes back to malloc, so each allocation is judged where it is made.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  H5set_free_list_limits(0, 0, 0, 0, 0, 0);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace cosim;
