@@ -63,8 +63,10 @@ if [ "$fuzz" -eq 1 ]; then
     # fuzz_run_file reads each input in a child process first, as the programs do (findings 2 and 6 of
     # docs/reliability.md, inside libhdf5, stay in that child); it is back in the timed runs since session 4
     # (625 s by hand with these options: 2,021 inputs, clean).
+    # A fixed seed: CI mutates the kept corpus the same way every time, so a red CI names an input that
+    # reproduces; exploration with random seeds is done by hand (docs/reliability.md, "Fuzzing").
     echo "sanitize: $name for ${fuzz_seconds} s"
-    if ! "$harness" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" \
+    if ! "$harness" -seed=1 -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" \
       -artifact_prefix="$findings/$name-" "$scratch" "$repo/tests/fuzz/corpus/${name#fuzz_}" > "$log" 2>&1; then
       tail -n 60 "$log" >&2
       echo "sanitize: $name found a problem: reproducer in $findings, log $log" >&2
