@@ -84,6 +84,7 @@ void NeighbourList::build(std::span<const Eigen::Vector2d> centres, std::span<co
     });
     start_.push_back(static_cast<std::int32_t>(neighbour_.size()));
   }
+  note_.assign(neighbour_.size(), 0);
   ++build_count_;
 }
 

@@ -159,18 +159,29 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
   const Material& mat = params_.material;
   const Vec2 xi = position_[i];
   const double ri = radius_[i];
-  neighbours_.for_each_candidate_above(i, [&](std::int32_t j) {
+  // The note of a listed pair: 0 unknown, 1 + e a separating edge e (geometry::separated_by_edge) found at an earlier
+  // step, kNoSeparatingEdge none found. Any note gives the same results: separated_by_edge proves an empty overlap.
+  constexpr std::uint8_t kNoSeparatingEdge = 255;
+  neighbours_.for_each_candidate_above_with_note(i, [&](std::int32_t j, std::uint8_t& note) {
     const Vec2 d = position_[j] - xi;
     const double reach = ri + radius_[j];
     if (d.squaredNorm() >= reach * reach) return;
     if ((box_lo_[i].array() > box_hi_[j].array()).any() || (box_lo_[j].array() > box_hi_[i].array()).any()) return;
+    if (note != 0 && note != kNoSeparatingEdge && geometry::separated_by_edge(outline(i), outline(j), note - 1u)) return;
     const std::uint64_t key = pair_key(i, j);
     const ContactHistory* before = previous(key);
     geometry::OverlapArcs arcs = before ? before->arcs : geometry::OverlapArcs{};
     const geometry::OverlapMeasures overlap =
         geometry::overlap_measures(outline(i), outline(j), {xi, velocity_[i], angular_velocity_[i]},
                                    {position_[j], velocity_[j], angular_velocity_[j]}, arcs);
-    if (overlap.empty()) return;
+    if (overlap.empty()) {
+      if (note != kNoSeparatingEdge) {
+        const std::size_t e = geometry::separating_edge(outline(i), outline(j));
+        note = e < outline(i).size() + outline(j).size() ? static_cast<std::uint8_t>(e + 1) : kNoSeparatingEdge;
+      }
+      return;
+    }
+    note = 0;
     overlaps_from_arcs_ += overlap.from_arcs ? 1 : 0;
     ++pair_overlaps_;
     if (overlap.area > kMaxOverlapFraction * std::min(area_[i], area_[j]))

@@ -364,6 +364,26 @@ OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> 
   return result;
 }
 
+bool separated_by_edge(std::span<const Vec2> a, std::span<const Vec2> b, std::size_t edge) {
+  const bool on_b = edge < b.size();
+  const std::span<const Vec2> outline = on_b ? b : a, other = on_b ? a : b;
+  const std::size_t k = on_b ? edge : edge - b.size();
+  if (k >= outline.size()) return false;
+  const Vec2& origin = outline[k];
+  const Vec2 direction = outline[k + 1 < outline.size() ? k + 1 : 0] - origin;
+  const double margin = 8.0 * on_line_tolerance(origin, direction);
+  for (const Vec2& v : other)
+    if (!(cross(direction, v - origin) < -margin)) return false;
+  return true;
+}
+
+std::size_t separating_edge(std::span<const Vec2> a, std::span<const Vec2> b) {
+  const std::size_t edges = a.size() + b.size();
+  for (std::size_t e = 0; e < edges; ++e)
+    if (separated_by_edge(a, b, e)) return e;
+  return edges;
+}
+
 Overlap overlap_of(std::span<const Vec2> a, std::span<const Vec2> b) {
   if (a.size() > kMaxVertices || b.size() > kMaxVertices)
     throw std::length_error("overlap_of: polygons with more than kMaxVertices vertices");

@@ -54,6 +54,12 @@ class NeighbourList {
   void for_each_candidate_above(std::int32_t i, Visit&& visit) const {
     for (std::int32_t k = start_[i]; k < start_[i + 1]; ++k) visit(neighbour_[k]);
   }
+  /// Calls visit(j, note) for every listed j > i, in increasing j, with a byte the caller may keep per listed pair
+  /// between updates (zero after every rebuild). The DEM keeps a separating edge in it (simulation.cpp).
+  template <class Visit>
+  void for_each_candidate_above_with_note(std::int32_t i, Visit&& visit) {
+    for (std::int32_t k = start_[i]; k < start_[i + 1]; ++k) visit(neighbour_[k], note_[k]);
+  }
   /// Builds so far (for diagnostics and tests).
   std::int64_t build_count() const { return build_count_; }
   /// Listed pairs.
@@ -66,6 +72,7 @@ class NeighbourList {
   std::vector<Eigen::Vector2d> built_at_;  ///< the centres at the last build
   std::vector<std::int32_t> start_;        ///< N + 1 offsets into neighbour_
   std::vector<std::int32_t> neighbour_;
+  std::vector<std::uint8_t> note_;         ///< per listed pair, the caller's
   std::int64_t build_count_ = 0;
 };
 

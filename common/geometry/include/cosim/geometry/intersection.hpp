@@ -103,6 +103,13 @@ OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> 
 /// full clip up to round-off (docs/dem.md); a function of (a, b, arcs), so callers keep `arcs` in their state.
 OverlapMeasures overlap_measures(std::span<const Vec2> a, std::span<const Vec2> b, const RigidMotion& first,
                                  const RigidMotion& second, OverlapArcs& arcs);
+/// True when every vertex of one polygon lies strictly outside the line of an edge of the other, by more than 8
+/// times the side test's round-off band: then a ∩ b is empty, and so is what overlap_of / overlap_measures return
+/// (the clip's crossing points stay within that margin). `edge` < b.size(): edge `edge` of b against a's vertices;
+/// else edge `edge − b.size()` of a against b's vertices. False for an edge index out of range.
+bool separated_by_edge(std::span<const Vec2> a, std::span<const Vec2> b, std::size_t edge);
+/// An edge for which separated_by_edge holds (b's edges first), or a.size() + b.size() when there is none. O(n·m).
+std::size_t separating_edge(std::span<const Vec2> a, std::span<const Vec2> b);
 /// half_plane_overlap reduced to its measures; the half plane (a wall) is the second body and moves with `second`.
 OverlapMeasures half_plane_overlap_measures(std::span<const Vec2> polygon, const Vec2& point_on_line,
                                             const Vec2& outward_normal, const RigidMotion& first,
