@@ -174,5 +174,31 @@ TEST(OverlapArcs, VertexIntoFaceCaps) {
   EXPECT_NEAR((next.centroid - Vec2(1.0 - 0.1 / 3, 0.0)).norm(), 0.0, 1e-15);
 }
 
+// A separating edge proves an empty overlap: two squares 0.1 apart are separated by a's right edge (index 1 of a,
+// i.e. 4 + 1) and b's left edge (index 3 of b); overlapping or exactly touching squares have none (the margin).
+TEST(SeparatingEdge, ProvesAnEmptyOverlapAndNeverAClosedGap) {
+  const Polygon a = rectangle(0, 0, 1, 1), apart = rectangle(1.1, 0, 2, 1), touching = rectangle(1, 0, 2, 1);
+  EXPECT_EQ(separating_edge(a, apart), 3u);  // b's edges first: b's left edge x = 1.1, all of a outside it
+  EXPECT_TRUE(separated_by_edge(a, apart, 4 + 1));
+  EXPECT_FALSE(separated_by_edge(a, apart, 0));
+  EXPECT_FALSE(separated_by_edge(a, apart, 8));  // out of range
+  EXPECT_EQ(separating_edge(a, touching), 8u);
+  EXPECT_EQ(separating_edge(a, rectangle(0.5, 0.5, 2, 2)), 8u);
+  // Random near pairs: whenever an edge separates, the full clip's overlap is empty.
+  Random uniform{777};
+  int separated = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec2 ca(0.05, 0.05);
+    const double direction = 2 * std::numbers::pi * uniform(), distance = 1.8e-3 + 0.8e-3 * uniform();
+    const Polygon p = shape(uniform, ca, uniform());
+    const Polygon q = shape(uniform, ca + distance * Vec2(std::cos(direction), std::sin(direction)), uniform());
+    const std::size_t e = separating_edge(p, q);
+    if (e == p.size() + q.size()) continue;
+    ++separated;
+    EXPECT_TRUE(overlap_measures(p, q, {}, {}).empty()) << "trial " << trial;
+  }
+  EXPECT_GT(separated, 200);
+}
+
 }  // namespace
 }  // namespace cosim::geometry
