@@ -4,6 +4,7 @@
 // Expected (docs/coupling.md): held loads lag on average (k + 1)/2 steps (first order in dt_f); extrapolated
 // loads give an error of second order in dt_f.
 #include "coupler_harness.hpp"
+#include "drag_law_square.hpp"
 
 #include "cosim/output/run_file.hpp"
 
@@ -17,11 +18,7 @@
 namespace cosim::coupler::testing {
 namespace {
 
-constexpr double kSide = 0.01, kDensity = 2000.0, kFluidDensity = 1000.0, kCoreRatio = 0.72, kC = 10.0, kG = 9.81;
-constexpr double kDt = 1e-4;
-double mass() { return kDensity * kSide * kSide; }
-double tau() { return mass() / kC; }  // 0.02 s
-double v_inf() { return -(mass() - kFluidDensity * kCoreRatio * kCoreRatio * kSide * kSide) * kG / kC; }
+using namespace drag_law_square;
 
 /// v(T) at T = end (default tau) of one coupled run, m/s.
 double final_velocity(int every, const std::string& forces, double end = tau()) {

@@ -9,6 +9,7 @@
 // where t_a < t_b <= t - dt are the last two solves. The cost of the schedule, v_policy - v_(k=1), must match
 // model(policy) - model(k=1) to the neglected relative O(dt_f/tau) (fixed k: 8 % hold, 11-17 % extrapolate).
 #include "coupler_harness.hpp"
+#include "drag_law_square.hpp"
 
 #include "cosim/coupler/fluid_step_policy.hpp"
 #include "cosim/output/run_file.hpp"
@@ -24,11 +25,7 @@
 namespace cosim::coupler::testing {
 namespace {
 
-constexpr double kSide = 0.01, kDensity = 2000.0, kFluidDensity = 1000.0, kCoreRatio = 0.72, kC = 10.0, kG = 9.81;
-constexpr double kDt = 1e-4;
-double mass() { return kDensity * kSide * kSide; }
-double tau() { return mass() / kC; }  // 0.02 s
-double v_inf() { return -(mass() - kFluidDensity * kCoreRatio * kCoreRatio * kSide * kSide) * kG / kC; }
+using namespace drag_law_square;
 double exact_velocity(double t) { return v_inf() * (1.0 - std::exp(-t / tau())); }
 
 /// Pulses of 2 ms every 8 ms from 3 ms; windows [t_i - 0.5 ms, t_i + 3 ms).
