@@ -134,6 +134,11 @@ wire::StepReply CoupledRun::fluid_step(bool repeat, double dt_fluid) {
     throw SolverFailed("the fluid solver sent loads for " + std::to_string(reply.loads.size()) + " particles in step " +
                        std::to_string(fluid_step_) + ", the DEM has " + std::to_string(states_.size()));
   seconds_.fluid += reply.seconds.compute;
+  seconds_.fluid_assemble += reply.seconds.assemble;
+  seconds_.fluid_factor += reply.seconds.factor;
+  seconds_.fluid_solve += reply.seconds.solve;
+  fluid_factorizations_ += reply.factorizations;        // every solve, repeats of an implicit step included
+  fluid_krylov_iterations_ += reply.krylov_iterations;
   seconds_.mesh += reply.seconds.mesh;
   seconds_.messaging += std::max(0.0, round_trip - reply.seconds.compute - reply.seconds.mesh);
   return reply;

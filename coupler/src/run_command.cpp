@@ -258,8 +258,16 @@ int run(const RunCommand& command) {
     summary.particles = static_cast<std::int64_t>(run->states().size());
     if (recorder && recorder->last_com()) summary.final_com = recorder->last_com();
     const auto& s = run->seconds();
-    summary.extra["seconds"] = {{"total", wall}, {"dem", s.dem}, {"fluid", s.fluid}, {"mesh", s.mesh},
-                                {"messaging", s.messaging}};
+    summary.extra["seconds"] = {{"total", wall},
+                                {"dem", s.dem},
+                                {"fluid", s.fluid},
+                                {"mesh", s.mesh},
+                                {"messaging", s.messaging},
+                                {"fluid_assemble", s.fluid_assemble},
+                                {"fluid_factor", s.fluid_factor},
+                                {"fluid_solve", s.fluid_solve}};
+    summary.extra["fluid_factorizations"] = run->fluid_factorizations();
+    summary.extra["fluid_krylov_iterations"] = run->fluid_krylov_iterations();
     summary.extra["fluid_steps"] = run->fluid_steps();
     summary.extra["remeshes"] = run->remeshes();
     summary.extra["coupling_every"] = scenario.coupling.every;

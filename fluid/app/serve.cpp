@@ -119,6 +119,11 @@ class PoreFlowServer final : public wire::SolverBackend {
     }
     reply.seconds.mesh = result.seconds.mesh_motion + result.seconds.remesh;
     reply.seconds.compute = std::max(0.0, result.seconds.total - reply.seconds.mesh) + keep_seconds;
+    reply.seconds.assemble = result.seconds.assemble;
+    reply.seconds.factor = result.seconds.factor;
+    reply.seconds.solve = result.seconds.solve;
+    reply.factorizations = static_cast<std::uint32_t>(result.factorizations);
+    reply.krylov_iterations = static_cast<std::uint32_t>(result.krylov_iterations);
     reply.remeshes = static_cast<std::uint32_t>(result.remesh_count - remeshes_);
     remeshes_ = result.remesh_count;
     return reply;

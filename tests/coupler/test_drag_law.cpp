@@ -62,6 +62,9 @@ TEST_P(DragLawTerminalVelocity, ReachedToOnePartInAMillion) {
   // --json reports the timings.
   const auto json = nlohmann::json::parse(r.out);
   for (const char* key : {"total", "dem", "fluid", "mesh", "messaging"}) EXPECT_TRUE(json["seconds"].contains(key)) << key;
+  // The drag-law fluid has no linear system: it reports no phases and no factorizations.
+  for (const char* key : {"fluid_assemble", "fluid_factor", "fluid_solve"}) EXPECT_EQ(json["seconds"][key], 0.0) << key;
+  EXPECT_EQ(json["fluid_factorizations"].get<int>(), 0);
   // One fluid solve before each k-th DEM step: at steps 0, k, 2k, ... < N.
   const int steps = static_cast<int>(std::llround(end / 1e-4));
   EXPECT_EQ(json["steps"].get<int>(), steps);

@@ -72,6 +72,16 @@ TEST(CouplerFaxen, SettlingDiskReachesTheWallCorrectedStokesVelocity) {
   EXPECT_LT(std::abs(v - v_before), 0.005 * std::abs(terminal));
   const auto summary = nlohmann::json::parse(r.out);
   EXPECT_GT(summary["implicit"]["iterations"].get<int>(), summary["implicit"]["steps"].get<int>());
+  // The fluid's phases are parts of its compute time; a fixed step reuses the factorization after the BDF1 step
+  // and the first BDF2 step (a0 changes by 50 %, which always refactors: docs/performance.md), so there are at
+  // least 2 factorizations and at most one per fluid solve.
+  const auto& seconds = summary["seconds"];
+  const double parts = seconds["fluid_assemble"].get<double>() + seconds["fluid_factor"].get<double>() +
+                       seconds["fluid_solve"].get<double>();
+  EXPECT_GT(seconds["fluid_factor"].get<double>(), 0.0);
+  EXPECT_LE(parts, seconds["fluid"].get<double>());
+  EXPECT_GE(summary["fluid_factorizations"].get<int>(), 2);
+  EXPECT_LE(summary["fluid_factorizations"].get<int>(), summary["implicit"]["iterations"].get<int>());
 }
 
 }  // namespace

@@ -178,7 +178,12 @@ struct Encoder {
     put(m.walls, p->mutable_walls());
     p->mutable_seconds()->set_compute(m.seconds.compute);
     p->mutable_seconds()->set_mesh(m.seconds.mesh);
+    p->mutable_seconds()->set_assemble(m.seconds.assemble);
+    p->mutable_seconds()->set_factor(m.seconds.factor);
+    p->mutable_seconds()->set_solve(m.seconds.solve);
     p->set_remeshes(m.remeshes);
+    p->set_factorizations(m.factorizations);
+    p->set_krylov_iterations(m.krylov_iterations);
   }
   void operator()(const FrameRequest& m) { env.mutable_frame_request()->set_step(m.step); }
   void operator()(const FluidFrame& m) {
@@ -384,8 +389,14 @@ StepReply get(const pb::StepReply& p, const Checker& check) {
   m.walls = get(p.walls(), check);
   check.finite(p.seconds().compute(), "seconds.compute");
   check.finite(p.seconds().mesh(), "seconds.mesh");
-  m.seconds = {p.seconds().compute(), p.seconds().mesh()};
+  check.finite(p.seconds().assemble(), "seconds.assemble");
+  check.finite(p.seconds().factor(), "seconds.factor");
+  check.finite(p.seconds().solve(), "seconds.solve");
+  m.seconds = {p.seconds().compute(), p.seconds().mesh(), p.seconds().assemble(), p.seconds().factor(),
+               p.seconds().solve()};
   m.remeshes = p.remeshes();
+  m.factorizations = p.factorizations();
+  m.krylov_iterations = p.krylov_iterations();
   return m;
 }
 

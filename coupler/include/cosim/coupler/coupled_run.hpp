@@ -42,6 +42,9 @@ struct RunSeconds {
   double fluid = 0.0;
   double mesh = 0.0;
   double messaging = 0.0;
+  double fluid_assemble = 0.0;  ///< parts of `fluid`, as the fluid solver reports them (0 when it does not split)
+  double fluid_factor = 0.0;
+  double fluid_solve = 0.0;
 };
 
 /// Sub-iterations of the implicit scheme (all zero for the explicit one).
@@ -81,6 +84,9 @@ class CoupledRun {
   double dt() const { return dem_setup_.dt; }
   std::uint64_t fluid_steps() const { return fluid_step_; }
   std::uint64_t remeshes() const { return remeshes_; }
+  /// Work statistics of this process's fluid solves (like the timings, not part of a checkpoint).
+  std::uint64_t fluid_factorizations() const { return fluid_factorizations_; }
+  std::uint64_t fluid_krylov_iterations() const { return fluid_krylov_iterations_; }
   const RunSeconds& seconds() const { return seconds_; }
   const IterationCounts& iteration_counts() const { return counts_; }
   std::uint64_t dem_requests() const { return dem_requests_; }
@@ -125,6 +131,8 @@ class CoupledRun {
   double time_ = 0.0;
   std::uint64_t fluid_step_ = 0;
   std::uint64_t remeshes_ = 0;
+  std::uint64_t fluid_factorizations_ = 0;
+  std::uint64_t fluid_krylov_iterations_ = 0;
   RunSeconds seconds_;
   IterationCounts counts_;
   double omega_ = 0.5;  ///< Aitken factor the next implicit step starts from

@@ -131,8 +131,11 @@ struct StepRequest {
 };
 
 struct SolverSeconds {
-  double compute = 0.0;  ///< s
-  double mesh = 0.0;     ///< s
+  double compute = 0.0;   ///< s
+  double mesh = 0.0;      ///< s
+  double assemble = 0.0;  ///< s, fluid: part of compute (0 when not split)
+  double factor = 0.0;    ///< s, fluid: part of compute
+  double solve = 0.0;     ///< s, fluid: part of compute
   friend bool operator==(const SolverSeconds&, const SolverSeconds&) = default;
 };
 
@@ -145,6 +148,8 @@ struct StepReply {
   std::vector<WallVelocity> walls;    ///< from the DEM, at `time`
   SolverSeconds seconds;
   std::uint32_t remeshes = 0;
+  std::uint32_t factorizations = 0;     ///< fluid: numeric factorizations during this step
+  std::uint32_t krylov_iterations = 0;  ///< fluid: Krylov iterations on a reused factorization
   friend bool operator==(const StepReply&, const StepReply&) = default;
 };
 
