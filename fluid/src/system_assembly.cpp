@@ -1,11 +1,24 @@
 #include "system_assembly.hpp"
 
 #include <algorithm>
-#include <ranges>
 
 namespace cosim::fluid {
 
 namespace {
+
+/// The triangles 0 … count − 1 in order, as a range for the element loop. (Not std::views::iota: clang 14 with
+/// libstdc++ 12 — the sanitizer build's pair on Debian 12 — rejects it.)
+struct AllTriangles {
+  struct Iterator {
+    int t;
+    int operator*() const { return t; }
+    Iterator& operator++() { ++t; return *this; }
+    bool operator!=(const Iterator& other) const { return t != other.t; }
+  };
+  int count;
+  Iterator begin() const { return {0}; }
+  Iterator end() const { return {count}; }
+};
 
 /// The element loop of assemble_system over the triangles `triangles` yields (ascending), or all of them.
 template <typename TriangleRange>
@@ -59,7 +72,7 @@ void assemble_over(const TaylorHoodSpace& space, const SystemPattern* pattern, c
 
 void assemble_system(const TaylorHoodSpace& space, const SystemPattern& pattern, const AssemblyInput& input,
                      std::vector<double>& residual, std::vector<double>* values) {
-  assemble_over(space, &pattern, input, std::views::iota(0, space.triangle_count()), residual, values);
+  assemble_over(space, &pattern, input, AllTriangles{space.triangle_count()}, residual, values);
 }
 
 BoundaryRows boundary_rows(const TaylorHoodSpace& space) {
