@@ -74,7 +74,12 @@ TEST(ForeignFileGuard, AChildThatAbortsCrashesOrExitsIsAnErrorNamingTheFile) {
   const std::string abort = error_of<ForeignFileCrash>([] { std::abort(); });
   EXPECT_NE(abort.find(kFile.string() + ": libhdf5 aborted or crashed reading it"), std::string::npos) << abort;
   EXPECT_NE(abort.find("signal 6"), std::string::npos) << abort;
-  const std::string segv = error_of<ForeignFileCrash>([] { std::raise(SIGSEGV); });
+  // The default action for SIGSEGV first: under AddressSanitizer its own SEGV handler would turn the crash into exit
+  // status 1 (the case after next).
+  const std::string segv = error_of<ForeignFileCrash>([] {
+    std::signal(SIGSEGV, SIG_DFL);
+    std::raise(SIGSEGV);
+  });
   EXPECT_NE(segv.find("signal 11"), std::string::npos) << segv;
   // A sanitizer's report ends the process with exit status 1: not a success, not a clean refusal.
   const std::string sanitizer = error_of<ForeignFileCrash>([] { ::_exit(1); });
