@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -84,6 +85,32 @@ TEST(ForeignFileGuard, AChildThatAbortsCrashesOrExitsIsAnErrorNamingTheFile) {
   // A sanitizer's report ends the process with exit status 1: not a success, not a clean refusal.
   const std::string sanitizer = error_of<ForeignFileCrash>([] { ::_exit(1); });
   EXPECT_NE(sanitizer.find("exited with status 1"), std::string::npos) << sanitizer;
+}
+
+// A read that never finishes (libhdf5 looping on a damaged file, a file system that stops answering) must not hang
+// the program: after the deadline the child is killed and reaped, and the error names the file and the deadline.
+TEST(ForeignFileGuard, AChildThatDoesNotFinishIsKilledAtTheDeadline) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string message;
+  try {
+    read_in_child_first(kFile, [] {
+      for (;;) ::pause();
+    }, std::chrono::milliseconds(300));
+    ADD_FAILURE() << "no exception";
+  } catch (const ForeignFileCrash& e) {
+    message = e.what();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(message.find(kFile.string() + ": libhdf5 did not finish reading it within 0.3 s"), std::string::npos)
+      << message;
+  EXPECT_GE(seconds, 0.3);
+  EXPECT_LT(seconds, 5.0);  // the deadline plus a kill and a reap, with room for a loaded machine
+  // The child was reaped: this process has no child left (no zombie, no reader still running).
+  int status = 0;
+  EXPECT_EQ(::waitpid(-1, &status, WNOHANG), -1);
+  EXPECT_EQ(errno, ECHILD);
+  // A child that answers within the deadline is unaffected by it.
+  EXPECT_NO_THROW(read_in_child_first(kFile, [] {}, std::chrono::milliseconds(300)));
 }
 
 std::string read_text(const fs::path& path) {

@@ -12,6 +12,7 @@
 // HDF5 files this process holds open are not flushed by the child); the parent's state is untouched; an error the
 // child's read throws is rethrown here with its message and kind (OutputError, std::invalid_argument, any other
 // std::exception as std::runtime_error), so callers see the errors they saw without the guard.
+#include <chrono>
 #include <filesystem>
 #include <functional>
 
@@ -26,9 +27,16 @@ class ForeignFileCrash : public OutputError {
   using OutputError::OutputError;
 };
 
+// How long the child may take to read a file before it is killed: far above what reading a packing or a checkpoint
+// takes (4–5 ms in process, docs/reliability.md), so that only a file on which libhdf5 loops, or a file system that stops
+// answering, ends in this error instead of a hang.
+inline constexpr std::chrono::milliseconds kForeignReadDeadline{120'000};
+
 // Runs `read` (which reads `path` as the caller will: same functions, same arguments; its results are dropped) in
-// a forked child and waits for it. Returns when the child's read succeeded; throws the child's error when it
-// failed cleanly, ForeignFileCrash when it crashed. Cost: one fork and one extra read (docs/reliability.md).
-void read_in_child_first(const std::filesystem::path& path, const std::function<void()>& read);
+// a forked child and waits for it, at most `deadline`. Returns when the child's read succeeded; throws the child's
+// error when it failed cleanly, ForeignFileCrash when it crashed or did not finish within `deadline` (the child is
+// then killed with SIGKILL and reaped). Cost: one fork and one extra read (docs/reliability.md).
+void read_in_child_first(const std::filesystem::path& path, const std::function<void()>& read,
+                         std::chrono::milliseconds deadline = kForeignReadDeadline);
 
 }  // namespace cosim::output
