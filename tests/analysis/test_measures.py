@@ -7,7 +7,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 from cosim_analysis import measures  # noqa: E402
-from cosim_analysis.runfile import read_fluid_frame  # noqa: E402
+from cosim_analysis.runfile import RunFileError, read_fluid_frame, read_run_or_chain  # noqa: E402
 
 
 class ShockFront(unittest.TestCase):
@@ -202,6 +202,57 @@ class FluidFrame(unittest.TestCase):
             self.assertEqual(frame.pressure.tolist(), [3.0, 4.0, 5.0, 6.0])
             self.assertEqual(frame.triangles.tolist(), [[0, 2, 3], [1, 2, 3]])
             self.assertEqual(read_fluid_frame(path, 0).triangles.tolist(), [[0, 1, 2]])
+
+
+def write_segment(path, t_series, t_frames, mass=(1.0, 2.0)):
+    """A minimal run file (docs/output.md) of two particles whose y is its time: y(t) = t."""
+    import h5py
+    n, m = len(t_series), len(t_frames)
+    with h5py.File(path, "w") as f:
+        f.create_dataset("/scenario", data="time: {end: 1.0}\n")
+        f.create_dataset("/series/time", data=t_series)
+        f.create_dataset("/series/com", data=np.column_stack([np.zeros(n), t_series]))
+        for k in ("kinetic_energy", "potential_energy"):
+            f.create_dataset(f"/series/{k}", data=np.zeros(n))
+        f["/series"].attrs["rows"] = n
+        f.create_dataset("/frames/time", data=t_frames)
+        pos = np.zeros((m, 2, 2))
+        pos[:, :, 1] = np.asarray(t_frames)[:, None]
+        f.create_dataset("/frames/position", data=pos)
+        f.create_dataset("/frames/velocity", data=np.zeros((m, 2, 2)))
+        f.create_dataset("/frames/angle", data=np.zeros((m, 2)))
+        f["/frames"].attrs["count"] = m
+        f.create_dataset("/particles/vertices", data=np.zeros((6, 2)))
+        f.create_dataset("/particles/offsets", data=[0, 3, 6])
+        f.create_dataset("/particles/mass", data=list(mass))
+
+
+class Chain(unittest.TestCase):
+    def test_segments_of_one_run(self):
+        # A restart's file may repeat the checkpoint's row (t = 0.2 here): it is written once in the chain.
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            a, b = Path(d) / "a.h5", Path(d) / "b.h5"
+            write_segment(a, [0.0, 0.1, 0.2], [0.0, 0.2])
+            write_segment(b, [0.2, 0.3, 0.4], [0.2, 0.25, 0.4])
+            run = read_run_or_chain(f"{a}+{b}")
+            self.assertEqual(run.series_time.tolist(), [0.0, 0.1, 0.2, 0.3, 0.4])
+            self.assertEqual(run.com[:, 1].tolist(), [0.0, 0.1, 0.2, 0.3, 0.4])
+            self.assertEqual(run.frame_time.tolist(), [0.0, 0.2, 0.25, 0.4])
+            self.assertEqual(run.position[:, 1, 1].tolist(), [0.0, 0.2, 0.25, 0.4])
+            self.assertEqual(read_run_or_chain(str(a)).series_time.tolist(), [0.0, 0.1, 0.2])
+
+    def test_overlapping_or_foreign_segments_are_refused(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            a, b, c = Path(d) / "a.h5", Path(d) / "b.h5", Path(d) / "c.h5"
+            write_segment(a, [0.0, 0.1, 0.2], [0.0, 0.2])
+            write_segment(b, [0.1, 0.3], [0.1, 0.3])
+            write_segment(c, [0.2, 0.3], [0.2, 0.3], mass=(1.0, 3.0))
+            with self.assertRaisesRegex(RunFileError, "before"):
+                read_run_or_chain(f"{a}+{b}")
+            with self.assertRaisesRegex(RunFileError, "other particles"):
+                read_run_or_chain(f"{a}+{c}")
 
 
 if __name__ == "__main__":

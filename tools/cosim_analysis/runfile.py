@@ -92,6 +92,38 @@ def read_run(path) -> Run:
     return run
 
 
+def read_chain(paths) -> Run:
+    """One run from the files of its consecutive segments (a run continued with `coupler run --restart`, each
+    segment with its own output window): series and frames joined in time order, a row at or before the end of
+    the previous segment dropped (a restart may write the checkpoint's state again). The scenario is the first
+    segment's; the segments must hold the same particles."""
+    runs = [read_run(p) for p in paths]
+    first = runs[0]
+    for r in runs[1:]:
+        if r.particle_count != first.particle_count or not np.array_equal(r.mass, first.mass):
+            raise RunFileError(f"{r.path}: not a segment of {first.path} (other particles)")
+    series = {k: [getattr(first, k)] for k in ("series_time", "com", "kinetic_energy", "potential_energy")}
+    frames = {k: [getattr(first, k)] for k in ("frame_time", "position", "angle", "velocity")}
+    for prev, r in zip(runs, runs[1:]):
+        s_end, f_end = series["series_time"][-1][-1], frames["frame_time"][-1][-1]
+        if r.series_time[0] < s_end - 1e-6:
+            raise RunFileError(f"{r.path}: starts at {r.series_time[0]} s, before {prev.path} ends ({s_end} s)")
+        keep_s, keep_f = r.series_time > s_end + 1e-9, r.frame_time > f_end + 1e-9
+        for k in series:
+            series[k].append(getattr(r, k)[keep_s])
+        for k in frames:
+            frames[k].append(getattr(r, k)[keep_f])
+    joined = {k: np.concatenate(v) for k, v in {**series, **frames}.items()}
+    return Run(path=first.path, scenario=first.scenario, vertices=first.vertices, offsets=first.offsets,
+               mass=first.mass, extra=first.extra, **joined)
+
+
+def read_run_or_chain(arg: str) -> Run:
+    """A file, or the segments of one run joined with '+' (`a.h5+b.h5`)."""
+    parts = str(arg).split("+")
+    return read_run(parts[0]) if len(parts) == 1 else read_chain(parts)
+
+
 @dataclass
 class FluidFrame:
     nodes: np.ndarray        # (K, 2) m, the P1 vertices of the pore mesh at this frame (moved with the cores)
