@@ -21,3 +21,11 @@ if(DEBIAN_PYTHON3)
   set_tests_properties(paper.narrow_wall_friction PROPERTIES LABELS system TIMEOUT ${PAPER_TIMEOUT}
     ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;COSIM_TIMEOUT_SCALE=${PAPER_TIMEOUT_SCALE}")
 endif()
+if(DEBIAN_PYTHON3)
+  # The coupled run needs the fluid too: `coupler` starts the `dem` and `fluid` next to it.
+  add_test(NAME paper.immersed_drainage
+           COMMAND ${DEBIAN_PYTHON3} -m unittest -v test_immersed_drainage
+           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+  set_tests_properties(paper.immersed_drainage PROPERTIES LABELS system TIMEOUT ${PAPER_TIMEOUT}
+    ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_COUPLER=$<TARGET_FILE:coupler>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;COSIM_TIMEOUT_SCALE=${PAPER_TIMEOUT_SCALE}")
+endif()
