@@ -13,6 +13,7 @@ add_library(cosim_fluid
   src/system_assembly.cpp
   src/constraints.cpp
   src/element_kernel.cpp
+  src/straight_element_kernel.cpp
   src/navier_stokes_solver.cpp
   src/surface_forces.cpp
   src/field_evaluation.cpp

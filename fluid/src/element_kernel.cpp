@@ -4,6 +4,13 @@ namespace cosim::fluid {
 
 void navier_stokes_element(const ElementCoordinates& nodes, bool curved, const ElementFields& fields,
                            const KernelCoefficients& k, ElementVector& residual, ElementMatrix* jacobian) {
+  const bool body_force = k.body_force != nullptr && *k.body_force;
+  if (!curved && !body_force) return navier_stokes_straight_element(nodes, fields, k, residual, jacobian);
+  navier_stokes_quadrature_element(nodes, curved, fields, k, residual, jacobian);
+}
+
+void navier_stokes_quadrature_element(const ElementCoordinates& nodes, bool curved, const ElementFields& fields,
+                                      const KernelCoefficients& k, ElementVector& residual, ElementMatrix* jacobian) {
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   using Mat6 = Eigen::Matrix<double, 6, 6>;
   const reference::Rule& rule = curved ? reference::volume_rule_degree6() : reference::volume_rule_degree5();

@@ -8,7 +8,7 @@
 #include <string>
 
 #include <Eigen/Sparse>
-#include <Eigen/UmfPackSupport>
+#include <Eigen/SparseCholesky>
 
 namespace cosim::fluid {
 
@@ -39,7 +39,9 @@ struct MeshMotion::Impl {
   std::vector<Eigen::Vector2d> nodes;     // current positions
   std::vector<RigidPose> poses, initial_poses;
   Eigen::SparseMatrix<double> k_ff, k_fb; // stiffness: free × free, free × all nodes (boundary columns used)
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
+  // k_ff is SPD (a stiffened Laplacian with Dirichlet rows removed): a sparse Cholesky factorization (AMD
+  // ordering from the lower triangle, once per topology) costs a fraction of a general LU's numeric phase.
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> lu;
   int factorizations = 0;
   // Per triangle, 3 × 3 positions (row-major: local row i, column j at 3i + j) into k_ff's values (≥ 0) or,
   // encoded as −2 − position, into k_fb's; −1 for a row that is not free. Fixed with the topology: a re-assembly
@@ -123,7 +125,8 @@ struct MeshMotion::Impl {
     if (n_free == 0) return;
     if (factorizations == 0) lu.analyzePattern(k_ff);
     lu.factorize(k_ff);
-    if (lu.info() != Eigen::Success) throw std::runtime_error("MeshMotion: UMFPACK failed to factorize the extension");
+    if (lu.info() != Eigen::Success)
+      throw std::runtime_error("MeshMotion: the extension's Cholesky factorization failed (matrix not SPD)");
     ++factorizations;
   }
 };

@@ -41,10 +41,16 @@ struct FactorizationReuse {
   bool enabled = false;
   int max_iterations = 12;   ///< GMRES iterations before giving up and factoring (the solve is then redone)
   int refactor_after = 6;    ///< a Krylov solve that needed more iterations marks the factorization stale
-  double tolerance = 1e-12;  ///< GMRES's own stop, on the preconditioned residual ‖A_old⁻¹(b − A x)‖ / ‖A_old⁻¹b‖
-  /// Acceptance on the true relative residual ‖b − A x‖₂/‖b‖₂ (else: factor and solve directly). A fresh
-  /// factorization (no refinement) reaches 1e-11–1e-10 on the wide-system matrices (ρ/Δt = 1e7 beside μ/h²).
-  double max_relative_residual = 1e-9;
+  /// GMRES's own stop, on the preconditioned residual ‖A_old⁻¹(b − A x)‖ / ‖A_old⁻¹b‖. Near A_old,
+  /// A_old⁻¹A = I + E with ‖E‖ ≪ 1, so this is the relative error of the solved correction δ to within a factor
+  /// 1 ± ‖E‖. δ is the step's departure from its predictor (extrapolated u, p_n), itself of the order of the
+  /// time-discretization error per step, so 1e-8 puts the solve error 8 orders below the time error and at
+  /// 1e-8 of the correction (docs/fluid.md, "GMRES tolerance (session 5)").
+  double tolerance = 1e-8;
+  /// Acceptance on the true relative residual ‖b − A x‖₂/‖b‖₂ (else: factor and solve directly): a safety net
+  /// against a stagnating GMRES, 100× the stop (the true and preconditioned residuals differ by the
+  /// conditioning of A_old; a fresh factorization reaches 1e-11–1e-10 on the wide-system matrices).
+  double max_relative_residual = 1e-6;
   /// A relative change of the mass coefficient a0/Δt larger than this since the factorization forces a new one
   /// (the mass term dominates the matrix at small Δt).
   double max_time_coefficient_change = 0.01;
