@@ -127,6 +127,18 @@ void Simulation::update_world_outlines() {
   }
 }
 
+void Simulation::update_pair_factors() {
+  if (pair_factors_build_ == neighbours_.build_count()) return;
+  pair_factors_.resize(neighbours_.pair_count());
+  const double young = params_.material.young;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    neighbours_.for_each_candidate_above_with_note(static_cast<std::int32_t>(i), [&](std::int32_t j, std::uint8_t&, std::size_t slot) {
+      pair_factors_[slot] = pair_mass_factors(particles_[i].mass, particles_[j].mass, young);
+    });
+  }
+  pair_factors_build_ = neighbours_.build_count();
+}
+
 const Simulation::ContactHistory* Simulation::previous(std::uint64_t key) {
   while (history_cursor_ < history_.size() && history_[history_cursor_].key < key) ++history_cursor_;
   if (history_cursor_ < history_.size() && history_[history_cursor_].key == key) return &history_[history_cursor_];
@@ -144,6 +156,7 @@ void Simulation::evaluate_forces(double t, bool initial) {
   next_history_.clear();
   history_cursor_ = 0;
   neighbours_.update(position_, radius_, kSkinFraction * max_radius_);
+  update_pair_factors();
   const WallVelocities walls = wall_velocities(t);
   // The initial evaluation only records the state: no spring increment and no geometric dA/dt.
   const double dt_spring = initial ? 0.0 : dt_;
@@ -162,7 +175,7 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
   // The note of a listed pair: 0 unknown, 1 + e a separating edge e (geometry::separated_by_edge) found at an earlier
   // step, kNoSeparatingEdge none found. Any note gives the same results: separated_by_edge proves an empty overlap.
   constexpr std::uint8_t kNoSeparatingEdge = 255;
-  neighbours_.for_each_candidate_above_with_note(i, [&](std::int32_t j, std::uint8_t& note) {
+  neighbours_.for_each_candidate_above_with_note(i, [&](std::int32_t j, std::uint8_t& note, std::size_t slot) {
     const Vec2 d = position_[j] - xi;
     const double reach = ri + radius_[j];
     if (d.squaredNorm() >= reach * reach) return;
@@ -202,13 +215,14 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
                        ? overlap.area_rate
                        : (g.area - previous_area) * inverse_dt;  // backward difference of the stored overlap
     in.length = characteristic_length(l1, l2, mat.characteristic_length);
-    in.reduced_mass = pi.mass * pj.mass / (pi.mass + pj.mass);
-    in.tangential_mass = effective_tangential_mass(pi.mass, pj.mass, pi.inertia, pj.inertia, l1, l2);
+    const PairMassFactors& factors = pair_factors_[slot];
+    in.reduced_mass = factors.reduced_mass;
+    in.tangential_mass = effective_tangential_mass(factors.inverse_mass_sum, pi.inertia, pj.inertia, l1, l2);
     in.tangential_velocity = (vj - vi).dot(geometry::perp(g.normal));
     in.spring = before ? before->spring : 0.0;
     in.dt = dt_spring;
     in.friction = mat.friction;
-    const ContactLawResult f = contact_law(in, mat);
+    const ContactLawResult f = contact_law(in, mat, factors.damping_scale);
     next_history_.push_back({key, g.area, f.spring, arcs});
     const Vec2 on_j = f.normal_force * g.normal + f.tangential_force * geometry::perp(g.normal);
     force_[j] += on_j;

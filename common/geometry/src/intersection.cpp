@@ -54,12 +54,13 @@ double on_line_tolerance(const Vec2& origin, const Vec2& direction) {
 // Points on the line (within on_line_tolerance) count as inside, so touching outlines give a zero-area polygon,
 // removed later; an edge lying on both outlines keeps the clipped polygon's tag.
 // `clip_edge` is the index of the clipping edge on its outline (the tag of the edges the pass creates).
+// `on_line` is on_line_tolerance(origin, direction) (computed once per line by callers that also test the line).
 template <class Input, class Buffer>
-void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Buffer& out, std::uint8_t clip_edge) {
+void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, double on_line, Buffer& out,
+                  std::uint8_t clip_edge) {
   out.clear();
   const std::size_t n = in.size();
   if (n == 0) return;
-  const double on_line = on_line_tolerance(origin, direction);
   const auto side = [&](const Vec2& x) {
     const double d = cross(direction, x - origin);
     return std::abs(d) <= on_line ? 0.0 : d;
@@ -86,6 +87,11 @@ void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Bu
     }
     d_cur = d_next;
   }
+}
+
+template <class Input, class Buffer>
+void clip_left_of(const Input& in, const Vec2& origin, const Vec2& direction, Buffer& out, std::uint8_t clip_edge) {
+  clip_left_of(in, origin, direction, on_line_tolerance(origin, direction), out, clip_edge);
 }
 
 // True when clip_left_of(in, origin, direction) would return `in` unchanged because every point of the box
@@ -249,7 +255,8 @@ const Buffer& clip_by_polygon(std::span<const Vec2> a, std::span<const Vec2> b, 
 
 // A cap of a convex CCW polygon read as tagged vertices: `count` consecutive vertices from `start` (cyclic),
 // closed by the chord from the last back to the first (whose tag is meaningless: an accepted result has no edge on
-// a chord). count == polygon size: the whole polygon.
+// a chord). count == polygon size: the whole polygon. (A contiguous copy of the cap instead costs more than the
+// wrap-around index saves: +12 instructions per contact, docs/performance.md, session 5.)
 struct CapView {
   std::span<const Vec2> points;
   std::size_t start, count;
@@ -265,15 +272,19 @@ bool arc_fits(std::size_t start, std::size_t count, std::size_t size) {
   return start < size && count >= 3 && count <= size;
 }
 
-// True when every vertex of `polygon` lies strictly left of the directed line from `from` to `to`, beyond the side
-// test's round-off band.
+// True when every vertex of `polygon` lies strictly left of the directed line through `from` along `direction`,
+// beyond the side test's round-off band `on_line` = on_line_tolerance(from, direction).
 template <class Buffer>
-bool strictly_left_of(const Buffer& polygon, const Vec2& from, const Vec2& to) {
-  const Vec2 direction = to - from;
-  const double on_line = on_line_tolerance(from, direction);
+bool strictly_left_of(const Buffer& polygon, const Vec2& from, const Vec2& direction, double on_line) {
   for (std::size_t i = 0; i < polygon.size(); ++i)
     if (!(cross(direction, polygon[i].point - from) > on_line)) return false;
   return true;
+}
+// The same for the line from `from` to `to`.
+template <class Buffer>
+bool strictly_left_of(const Buffer& polygon, const Vec2& from, const Vec2& to) {
+  const Vec2 direction = to - from;
+  return strictly_left_of(polygon, from, direction, on_line_tolerance(from, direction));
 }
 
 // The overlap from the remembered caps KA ⊆ a and KB ⊆ b (docs/dem.md, "Overlap from the remembered arcs"): clips KA
@@ -291,25 +302,26 @@ const Buffer* clip_caps(std::span<const Vec2> a, std::span<const Vec2> b, const 
   // They are taken from the cap's second edge on: with one extension edge on each side (OverlapArcs) the cutting
   // edges come first, and the later passes work on the small cut polygon.
   const std::size_t edges = b_count == m ? m : b_count - 1;
-  const Buffer* in = nullptr;
+  const CapView cap{a, a_start, a_count};
+  const Buffer* in = nullptr;  // null while no pass has cut KA (the first cutting pass reads it in place)
   Buffer* out = &first;
   for (std::size_t k = 0, e = edges > 1 ? 1 : 0; k < edges; ++k, e = e + 1 < edges ? e + 1 : 0) {
     std::size_t j = b_start + e;
     if (j >= m) j -= m;
     const std::size_t j_next = j + 1 < m ? j + 1 : 0;
-    const CapView cap{a, a_start, a_count};
-    // A pass with every vertex strictly inside would copy its input unchanged (the same bits): skipped.
-    if (in ? strictly_left_of(*in, b[j], b[j_next]) : strictly_left_of(cap, b[j], b[j_next])) continue;
     const Vec2 direction = b[j_next] - b[j];
-    if (in) clip_left_of(*in, b[j], direction, *out, static_cast<std::uint8_t>(j));
-    else clip_left_of(cap, b[j], direction, *out, static_cast<std::uint8_t>(j));
+    const double on_line = on_line_tolerance(b[j], direction);  // once per line: the skip test and the pass
+    // A pass with every vertex strictly inside would copy its input unchanged (the same bits): skipped.
+    if (in ? strictly_left_of(*in, b[j], direction, on_line) : strictly_left_of(cap, b[j], direction, on_line)) continue;
+    if (in) clip_left_of(*in, b[j], direction, on_line, *out, static_cast<std::uint8_t>(j));
+    else clip_left_of(cap, b[j], direction, on_line, *out, static_cast<std::uint8_t>(j));
     in = out;
     out = out == &first ? &second : &first;
     if (in->size() < 3) return nullptr;
   }
   if (!in) {  // KA lies inside KB
     first.clear();
-    for (std::size_t k = 0; k < a_count; ++k) first.push_back(CapView{a, a_start, a_count}[k]);
+    for (std::size_t k = 0; k < a_count; ++k) first.push_back(cap[k]);
     in = &first;
   }
   const auto vertex = [](std::span<const Vec2> p, std::size_t start, std::size_t k) -> const Vec2& {

@@ -11,6 +11,9 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
+
 namespace cosim::dem {
 
 using geometry::Vec2;
@@ -30,8 +33,26 @@ struct ContactGeometry {
 /// more than two crossings). When one polygon lies inside the other the sum vanishes and the normal falls back to
 /// the direction from the first centroid to the second (`first_to_second`). Precondition: !overlap.empty().
 ContactGeometry particle_contact_geometry(const geometry::Overlap& overlap, const Vec2& first_to_second);
-/// The same from an overlap's measures (the hot path; bit-identical to the Overlap form).
-ContactGeometry particle_contact_geometry(const geometry::OverlapMeasures& overlap, const Vec2& first_to_second);
+/// The geometry from the first-outline normal sum `sum` (m) of an overlap of `area` (m²) and `centroid` (m).
+inline ContactGeometry contact_geometry_from_normal_sum(double area, const Vec2& centroid, const Vec2& sum,
+                                                        const Vec2& first_to_second) {
+  ContactGeometry g;
+  g.area = area;
+  g.point = centroid;
+  const double length = sum.norm();
+  // No edge of the first outline inside the second, or all of them (one polygon inside the other): no chord.
+  if (length > 1e-9 * std::sqrt(area)) {
+    g.chord_length = length;
+    g.normal = sum / length;
+  } else {
+    g.normal = first_to_second.normalized();
+  }
+  return g;
+}
+/// The same from an overlap's measures (the hot path, inline; bit-identical to the Overlap form).
+inline ContactGeometry particle_contact_geometry(const geometry::OverlapMeasures& overlap, const Vec2& first_to_second) {
+  return contact_geometry_from_normal_sum(overlap.area, overlap.centroid, overlap.first_outline_normal, first_to_second);
+}
 
 /// l of eqs. (1)–(2) from l1, l2 (m).
 inline double characteristic_length(double l1, double l2, CharacteristicLength kind) {
@@ -50,6 +71,27 @@ double wall_characteristic_length(double l1, CharacteristicLength kind);
 /// terms vanish).
 inline double effective_tangential_mass(double m1, double m2, double inertia1, double inertia2, double l1, double l2) {
   return 1.0 / (1.0 / m1 + 1.0 / m2 + l1 * l1 / inertia1 + l2 * l2 / inertia2);
+}
+/// The same with the masses' part 1/m1 + 1/m2 (kg⁻¹·m) given: the sum is taken left to right, so this is
+/// bit-identical to effective_tangential_mass when inverse_mass_sum = 1.0 / m1 + 1.0 / m2.
+inline double effective_tangential_mass(double inverse_mass_sum, double inertia1, double inertia2, double l1,
+                                        double l2) {
+  return 1.0 / (inverse_mass_sum + l1 * l1 / inertia1 + l2 * l2 / inertia2);
+}
+
+/// The factors of a particle pair's contact law that depend only on the two masses (kept per listed pair by the
+/// simulation instead of recomputed each step; bit-identical either way).
+struct PairMassFactors {
+  double reduced_mass = 0.0;      ///< m_red = m1·m2/(m1 + m2), kg/m
+  double damping_scale = 0.0;     ///< sqrt(Y·m_red) of eq. (2), kg/(m·s)
+  double inverse_mass_sum = 0.0;  ///< 1/m1 + 1/m2 of eq. (4), m/kg
+};
+inline PairMassFactors pair_mass_factors(double m1, double m2, double young) {
+  PairMassFactors f;
+  f.reduced_mass = m1 * m2 / (m1 + m2);
+  f.damping_scale = std::sqrt(young * f.reduced_mass);
+  f.inverse_mass_sum = 1.0 / m1 + 1.0 / m2;
+  return f;
 }
 
 struct ContactLawInput {
@@ -77,5 +119,27 @@ struct ContactLawResult {
 /// |F_∥| > μ·F_⊥ it is capped at μ·F_⊥ and the spring is reset to the capped force (so a contact that stops
 /// sliding sticks at the Coulomb limit).
 ContactLawResult contact_law(const ContactLawInput& in, const Material& material);
+/// contact_law with the damping scale sqrt(Y·m_red) of eq. (2) given (kg/(m·s); in.reduced_mass is not read):
+/// bit-identical to contact_law(in, material) when damping_scale = std::sqrt(material.young * in.reduced_mass).
+/// Inline: the DEM's pair loop calls it once per contact per step.
+inline ContactLawResult contact_law(const ContactLawInput& in, const Material& material, double damping_scale) {
+  ContactLawResult out;
+  const double y = material.young;
+  const double elastic = y * in.area / in.length;                                  // eq. (1)
+  const double damping = material.damping * damping_scale / in.length * in.area_rate;  // eq. (2), scale sqrt(Y·m_red)
+  out.normal_force = std::max(elastic + damping, 0.0);  // no attraction from damping during separation
+  const double yt = material.tangential_ratio * y;
+  const double spring = in.spring + yt * in.tangential_velocity * in.dt;                         // eq. (3)
+  double resisting = spring + std::sqrt(in.tangential_mass * yt) * in.tangential_velocity;       // eqs. (3)–(4)
+  const double limit = in.friction * out.normal_force;
+  out.spring = spring;
+  if (std::abs(resisting) > limit) {
+    resisting = std::copysign(limit, resisting);
+    out.spring = resisting;
+    out.sliding = true;
+  }
+  out.tangential_force = -resisting;
+  return out;
+}
 
 }  // namespace cosim::dem

@@ -54,11 +54,13 @@ class NeighbourList {
   void for_each_candidate_above(std::int32_t i, Visit&& visit) const {
     for (std::int32_t k = start_[i]; k < start_[i + 1]; ++k) visit(neighbour_[k]);
   }
-  /// Calls visit(j, note) for every listed j > i, in increasing j, with a byte the caller may keep per listed pair
-  /// between updates (zero after every rebuild). The DEM keeps a separating edge in it (simulation.cpp).
+  /// Calls visit(j, note, slot) for every listed j > i, in increasing j, with a byte the caller may keep per listed
+  /// pair between updates (zero after every rebuild; the DEM keeps a separating edge in it, simulation.cpp) and the
+  /// pair's slot in the list (0 ≤ slot < pair_count(), fixed until the next rebuild: the index of caller-kept data
+  /// per listed pair).
   template <class Visit>
   void for_each_candidate_above_with_note(std::int32_t i, Visit&& visit) {
-    for (std::int32_t k = start_[i]; k < start_[i + 1]; ++k) visit(neighbour_[k], note_[k]);
+    for (std::int32_t k = start_[i]; k < start_[i + 1]; ++k) visit(neighbour_[k], note_[k], static_cast<std::size_t>(k));
   }
   /// Builds so far (for diagnostics and tests).
   std::int64_t build_count() const { return build_count_; }

@@ -111,6 +111,7 @@ class Simulation {
   };
 
   void update_world_outlines();
+  void update_pair_factors();
   void evaluate_forces(double t, bool initial);
   void add_pair_contacts(std::int32_t i, double dt_spring, double t_rate);
   void add_wall_contacts(std::int32_t i, const WallVelocities& walls, double dt_spring);
@@ -150,6 +151,10 @@ class Simulation {
   std::vector<double> external_torque_;
 
   NeighbourList neighbours_;
+  /// Per listed Verlet pair (by slot) its mass factors of the contact law, for the list of build
+  /// pair_factors_build_ (a function of the masses only: not state).
+  std::vector<PairMassFactors> pair_factors_;
+  std::int64_t pair_factors_build_ = 0;
   std::vector<ContactHistory> history_, next_history_;
   std::size_t history_cursor_ = 0;
   std::vector<Contact> contacts_;
