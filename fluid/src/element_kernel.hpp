@@ -45,8 +45,9 @@ struct KernelCoefficients {
 /// Adds the element residual to `residual` and, if `jacobian` is not null, the element Jacobian to it.
 /// Local dof order [u0..u5, v0..v5, p0..p2]. Uses the 7-point degree-5 rule on straight elements (exact) and
 /// the 12-point degree-6 rule on curved ones.
-/// Straight elements without a body force take navier_stokes_straight_element (the same integrals by reference
-/// integrals, equal to round-off); `navier_stokes_quadrature_element` is the quadrature loop for any element.
+/// Jacobian passes on straight elements without a body force take navier_stokes_straight_element (the same
+/// integrals by reference integrals, equal to round-off); everything else `navier_stokes_quadrature_element`, the
+/// quadrature loop for any element.
 void navier_stokes_element(const ElementCoordinates& nodes, bool curved, const ElementFields& fields,
                            const KernelCoefficients& k, ElementVector& residual, ElementMatrix* jacobian);
 void navier_stokes_quadrature_element(const ElementCoordinates& nodes, bool curved, const ElementFields& fields,
