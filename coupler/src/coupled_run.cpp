@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace cosim::coupler {
 namespace {
@@ -178,11 +179,25 @@ std::uint64_t CoupledRun::step_of(double time) const {
   return static_cast<std::uint64_t>(std::llround(time / dem_setup_.dt));
 }
 
+std::optional<double> CoupledRun::load_change() const {
+  if (!schedule_.previous()) return std::nullopt;
+  // e = ‖F_b − F_a‖/‖F_b‖ over (fx, fy, torque/radius) of every particle (the residual's units, N/m).
+  const auto b = packed(schedule_.latest()->loads, load_scale_);
+  const auto a = packed(schedule_.previous()->loads, load_scale_);
+  double change = 0.0, size = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    change += (b[i] - a[i]) * (b[i] - a[i]);
+    size += b[i] * b[i];
+  }
+  if (size == 0.0) return change == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  return std::sqrt(change / size);
+}
+
 std::uint64_t CoupledRun::next_solve_step() const {
   const std::uint64_t latest = step_of(schedule_.latest()->time);
   const std::uint64_t span =
       schedule_.previous() ? latest - step_of(schedule_.previous()->time) : policy_->first_span();
-  return latest + policy_->span_after(latest, span);
+  return latest + policy_->span_after(latest, span, load_change());
 }
 
 void CoupledRun::solve_fluid() {

@@ -23,7 +23,8 @@ FluidStepPolicy::FluidStepPolicy(const scenario::Scenario& scenario, double dt)
       every_in_pulse_(static_cast<std::uint64_t>(scenario.coupling.every_in_pulse)),
       pulse_lead_(scenario.coupling.pulse_lead),
       pulse_tail_(scenario.coupling.pulse_tail),
-      frame_interval_(scenario.output.interval) {
+      frame_interval_(scenario.output.interval),
+      load_tolerance_(scenario.coupling.load_tolerance) {
   if (scenario.tapping && every_in_pulse_ < every_) tapping_ = scenario.tapping;
 }
 
@@ -59,11 +60,44 @@ std::optional<std::uint64_t> FluidStepPolicy::next_edge(std::uint64_t n) const {
   return edge;
 }
 
-std::uint64_t FluidStepPolicy::span_after(std::uint64_t n, std::uint64_t previous_span) const {
+std::uint64_t FluidStepPolicy::rung_at_or_below(std::uint64_t span) const {
+  if (span >= every_) return every_;
+  std::uint64_t rung = every_in_pulse_;
+  while (2 * rung <= span && 2 * rung < every_) rung *= 2;
+  return rung;
+}
+
+std::uint64_t FluidStepPolicy::rung_at_or_above(std::uint64_t span) const {
+  const std::uint64_t below = rung_at_or_below(span);
+  return below >= span ? below : rung_above(below);
+}
+
+std::uint64_t FluidStepPolicy::rung_above(std::uint64_t rung) const { return std::min(every_, 2 * rung); }
+
+std::uint64_t FluidStepPolicy::controlled_span(std::uint64_t previous_span, std::optional<double> load_change) const {
+  if (previous_span == 0 || !load_change) return every_in_pulse_;  // the impulsive start: unknown error
+  const double e = *load_change;
+  const auto predicted = [&](std::uint64_t span) {  // held loads: the error grows linearly with the span
+    return e * static_cast<double>(span) / static_cast<double>(previous_span);
+  };
+  const std::uint64_t base = rung_at_or_above(previous_span);
+  if (predicted(base) > load_tolerance_) {  // shrink to the largest rung within ε
+    std::uint64_t rung = base;
+    while (rung > every_in_pulse_ && predicted(rung) > load_tolerance_) rung = rung_at_or_below(rung - 1);
+    return rung;
+  }
+  const std::uint64_t up = rung_above(base);
+  return up > base && predicted(up) <= kGrowthMargin * load_tolerance_ ? up : base;
+}
+
+std::uint64_t FluidStepPolicy::span_after(std::uint64_t n, std::uint64_t previous_span,
+                                          std::optional<double> load_change) const {
   std::uint64_t cap = every_;
+  bool in_window = false;
   if (const auto w = window_at_or_after(n)) {
     if (w->begin <= n) {
       cap = every_in_pulse_;
+      in_window = true;
     } else {
       // Ramp down: the largest k_in·2^m <= (e + k_in)/2, so that halving spans still fit before the window.
       const std::uint64_t e = w->begin - n;
@@ -72,6 +106,7 @@ std::uint64_t FluidStepPolicy::span_after(std::uint64_t n, std::uint64_t previou
       cap = std::min(cap, down);
     }
   }
+  if (controlled() && !in_window) cap = std::min(cap, controlled_span(previous_span, load_change));
   if (previous_span > 0) cap = std::min(cap, kMaxStepRatio * previous_span);  // ramp up: ratio <= 2
   cap = std::max<std::uint64_t>(cap, 1);
   if (const auto edge = next_edge(n)) {

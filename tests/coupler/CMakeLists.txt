@@ -20,7 +20,7 @@ add_dependencies(test_coupler_system coupler drag_fluid fake_dem fake_dem_dies f
 
 # With the real DEM (dem serve): the dry identity with `dem run`, and the cost of sub-cycling.
 cosim_add_test(NAME test_coupler_with_dem SOURCES test_dry_identity.cpp test_subcycling.cpp test_variable_step.cpp
-  coupler_harness.cpp
+  test_error_controlled_step.cpp coupler_harness.cpp
   LIBS cosim::coupler cosim::output LABELS verification TIMEOUT 180)
 add_dependencies(test_coupler_with_dem coupler drag_fluid dem)
 

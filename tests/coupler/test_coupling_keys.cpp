@@ -80,5 +80,20 @@ TEST(CouplingKeys, BadPulseWindowKeysNameFileLineColumnAndKey) {
             "test.yaml:7:12: coupling.pulse_tail: expected a number, got 'soon'");
 }
 
+// The error-controlled step's tolerance (fluid_step_policy.hpp): default, round trip, range [0, 1).
+TEST(CouplingKeys, LoadToleranceHasADefaultSurvivesTheResolvedYamlAndNamesBadValues) {
+  EXPECT_EQ(parse_scenario(kBase, "test.yaml").coupling.load_tolerance, 2.0e-3);
+  const auto s = parse_scenario(kBase + "coupling: {every: 15, load_tolerance: 5.0e-3}\n", "test.yaml");
+  EXPECT_EQ(s.coupling.load_tolerance, 5.0e-3);
+  EXPECT_EQ(parse_scenario(s.resolved_yaml, "test.yaml").coupling, s.coupling);
+  EXPECT_EQ(parse_scenario(kBase + "coupling: {load_tolerance: 0}\n", "test.yaml").coupling.load_tolerance, 0.0);
+  EXPECT_EQ(error_of("coupling: {load_tolerance: -1.0e-3}\n"),
+            "test.yaml:7:12: coupling.load_tolerance: must be in [0, 1), got -1.0e-3");
+  EXPECT_EQ(error_of("coupling: {load_tolerance: 1}\n"),
+            "test.yaml:7:12: coupling.load_tolerance: must be in [0, 1), got 1");
+  EXPECT_EQ(error_of("coupling: {load_tolerance: tight}\n"),
+            "test.yaml:7:12: coupling.load_tolerance: expected a number, got 'tight'");
+}
+
 }  // namespace
 }  // namespace cosim::scenario

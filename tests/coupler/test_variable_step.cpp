@@ -36,7 +36,7 @@ std::string scenario_text(int every, const std::string& forces) {
     << ", viscosity: 1.0, mesh_size: 0.01, core_ratio: " << kCoreRatio << "}\n"
     << "tapping: {walls: bottom, amplitude: 0.2, duration: 2.0e-3, period: 8.0e-3, start: 3.0e-3}\n"
     << "coupling: {fluid_solver: drag-law, drag_coefficient: " << kC << ", every: " << every
-    << ", every_in_pulse: 1, pulse_lead: 5.0e-4, pulse_tail: 1.0e-3, forces: " << forces << "}\n";
+    << ", every_in_pulse: 1, pulse_lead: 5.0e-4, pulse_tail: 1.0e-3, load_tolerance: 0, forces: " << forces << "}\n";
   return s.str();
 }
 

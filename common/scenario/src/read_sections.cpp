@@ -191,7 +191,8 @@ Coupling read_coupling(const Value* value, const ReadContext& context) {
       "every",          "every_in_pulse",   "pulse_lead",   "pulse_tail",
       "forces",           "scheme",       "tolerance",     "max_iterations",
       "timeout",      "fluid_solver",  "drag_coefficient",
-      "dem_executable", "fluid_executable", "dem_endpoint", "fluid_endpoint", "curve_keys", "max_message_bytes"};
+      "dem_executable", "fluid_executable", "dem_endpoint", "fluid_endpoint", "curve_keys", "max_message_bytes",
+      "load_tolerance"};
   const Map map = value->map(kKeys);
   if (const auto every = map.find("every")) coupling.every = read_int_at_least(*every, 1);
   if (const auto in_pulse = map.find("every_in_pulse")) {
@@ -201,6 +202,8 @@ Coupling read_coupling(const Value* value, const ReadContext& context) {
   }
   if (const auto lead = map.find("pulse_lead")) coupling.pulse_lead = read_non_negative(*lead);
   if (const auto tail = map.find("pulse_tail")) coupling.pulse_tail = read_non_negative(*tail);
+  if (const auto load_tolerance = map.find("load_tolerance"))
+    coupling.load_tolerance = read_in_interval(*load_tolerance, 0.0, true, 1.0, false);
   if (const auto forces = map.find("forces")) {
     coupling.forces = read_choice<CouplingForces>(
         *forces, {{"hold", CouplingForces::hold}, {"extrapolate", CouplingForces::extrapolate}});

@@ -103,6 +103,7 @@ void write_coupling(YAML::Emitter& out, const Coupling& coupling) {
   write_text(out, "every_in_pulse", std::to_string(coupling.every_in_pulse));
   write_number(out, "pulse_lead", coupling.pulse_lead);
   write_number(out, "pulse_tail", coupling.pulse_tail);
+  write_number(out, "load_tolerance", coupling.load_tolerance);
   write_text(out, "forces", to_string(coupling.forces));
   write_text(out, "scheme", to_string(coupling.scheme));
   write_number(out, "tolerance", coupling.tolerance);

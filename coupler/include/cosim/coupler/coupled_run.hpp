@@ -105,6 +105,8 @@ class CoupledRun {
   /// The DEM step of the next fluid solve: a pure function of the load schedule's two solve times (so a restart
   /// needs nothing new) and the policy. @pre a fluid and one solve done.
   std::uint64_t next_solve_step() const;
+  /// e = ‖F_b − F_a‖/‖F_b‖ of the load schedule's two solves (absent with one), for the error-controlled step.
+  std::optional<double> load_change() const;
   /// The DEM step index of a solve time (t = n·dt; runs start at t = 0).
   std::uint64_t step_of(double time) const;
   /// One DEM request for `substeps` steps; the m-th has the load loads + (m − 1)·dt·slopes. Updates the state.
