@@ -52,6 +52,7 @@ Simulation::Simulation(std::vector<Particle> particles, Parameters params)
   state_.resize(n);
   radius_.resize(n);
   area_.resize(n);
+  inverse_mass_.resize(n);
   offset_.assign(1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Particle& p = particles_[i];
@@ -62,6 +63,7 @@ Simulation::Simulation(std::vector<Particle> particles, Parameters params)
     radius_[i] = std::sqrt(r2);
     max_radius_ = std::max(max_radius_, radius_[i]);
     area_[i] = geometry::area(p.body);
+    inverse_mass_[i] = 1.0 / p.mass;
     offset_.push_back(offset_.back() + static_cast<std::int32_t>(p.body.size()));
   }
   world_.resize(static_cast<std::size_t>(offset_.back()));
@@ -127,16 +129,16 @@ void Simulation::update_world_outlines() {
   }
 }
 
-void Simulation::update_pair_factors() {
-  if (pair_factors_build_ == neighbours_.build_count()) return;
-  pair_factors_.resize(neighbours_.pair_count());
+void Simulation::update_damping_scales() {
+  if (damping_scale_build_ == neighbours_.build_count()) return;
+  damping_scale_.resize(neighbours_.pair_count());
   const double young = params_.material.young;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     neighbours_.for_each_candidate_above_with_note(static_cast<std::int32_t>(i), [&](std::int32_t j, std::uint8_t&, std::size_t slot) {
-      pair_factors_[slot] = pair_mass_factors(particles_[i].mass, particles_[j].mass, young);
+      damping_scale_[slot] = damping_scale(particles_[i].mass, particles_[j].mass, young);
     });
   }
-  pair_factors_build_ = neighbours_.build_count();
+  damping_scale_build_ = neighbours_.build_count();
 }
 
 const Simulation::ContactHistory* Simulation::previous(std::uint64_t key) {
@@ -156,7 +158,7 @@ void Simulation::evaluate_forces(double t, bool initial) {
   next_history_.clear();
   history_cursor_ = 0;
   neighbours_.update(position_, radius_, kSkinFraction * max_radius_);
-  update_pair_factors();
+  update_damping_scales();
   const WallVelocities walls = wall_velocities(t);
   // The initial evaluation only records the state: no spring increment and no geometric dA/dt.
   const double dt_spring = initial ? 0.0 : dt_;
@@ -215,14 +217,14 @@ void Simulation::add_pair_contacts(std::int32_t i, double dt_spring, double inve
                        ? overlap.area_rate
                        : (g.area - previous_area) * inverse_dt;  // backward difference of the stored overlap
     in.length = characteristic_length(l1, l2, mat.characteristic_length);
-    const PairMassFactors& factors = pair_factors_[slot];
-    in.reduced_mass = factors.reduced_mass;
-    in.tangential_mass = effective_tangential_mass(factors.inverse_mass_sum, pi.inertia, pj.inertia, l1, l2);
+    // m_red enters only through the damping scale kept per listed pair (in.reduced_mass is not read).
+    in.tangential_mass =
+        effective_tangential_mass(inverse_mass_[i] + inverse_mass_[j], pi.inertia, pj.inertia, l1, l2);
     in.tangential_velocity = (vj - vi).dot(geometry::perp(g.normal));
     in.spring = before ? before->spring : 0.0;
     in.dt = dt_spring;
     in.friction = mat.friction;
-    const ContactLawResult f = contact_law(in, mat, factors.damping_scale);
+    const ContactLawResult f = contact_law(in, mat, damping_scale_[slot]);
     next_history_.push_back({key, g.area, f.spring, arcs});
     const Vec2 on_j = f.normal_force * g.normal + f.tangential_force * geometry::perp(g.normal);
     force_[j] += on_j;

@@ -89,13 +89,12 @@ TEST(ContactLaw, TangentialSpringIncrementAndCoulombCap) {
   EXPECT_NEAR(r.spring, -30.0, 1e-12);
 }
 
-// The pair's mass factors are kept per listed pair by the simulation (session 5): eqs. (2) and (4) from them must be
-// the same bits as from the masses, and m_red and sqrt(Y·m_red) must be the textbook values.
-TEST(ContactLaw, PairMassFactorsGiveTheSameBitsAsTheMasses) {
+// The simulation keeps per listed pair the damping scale sqrt(Y·m_red) and per particle 1/m (session 5): eqs. (2)
+// and (4) from them must be the same bits as from the masses, and the scale must be the textbook value.
+TEST(ContactLaw, KeptMassFactorsGiveTheSameBitsAsTheMasses) {
   const Material mat = material();
-  EXPECT_DOUBLE_EQ(pair_mass_factors(2.0, 2.0, mat.young).reduced_mass, 1.0);
-  EXPECT_DOUBLE_EQ(pair_mass_factors(2.0, 2.0, mat.young).damping_scale, 1e3);  // sqrt(1e6 · 1)
-  EXPECT_DOUBLE_EQ(pair_mass_factors(2.0, 2.0, mat.young).inverse_mass_sum, 1.0);
+  EXPECT_DOUBLE_EQ(damping_scale(2.0, 2.0, mat.young), 1e3);  // sqrt(1e6 · 1)
+  EXPECT_DOUBLE_EQ(damping_scale(1.0, 3.0, mat.young), std::sqrt(0.75e6));
   std::uint64_t seed = 12345;
   const auto uniform = [&seed](double lo, double hi) {
     seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -104,25 +103,25 @@ TEST(ContactLaw, PairMassFactorsGiveTheSameBitsAsTheMasses) {
   for (int trial = 0; trial < 1000; ++trial) {
     const double m1 = uniform(1e-3, 1e-1), m2 = uniform(1e-3, 1e-1), i1 = uniform(1e-10, 1e-8),
                  i2 = uniform(1e-10, 1e-8), l1 = uniform(1e-4, 3e-3), l2 = uniform(1e-4, 3e-3);
-    const PairMassFactors f = pair_mass_factors(m1, m2, mat.young);
-    ASSERT_EQ(f.reduced_mass, m1 * m2 / (m1 + m2));
-    ASSERT_EQ(effective_tangential_mass(f.inverse_mass_sum, i1, i2, l1, l2),
+    const double inverse_m1 = 1.0 / m1, inverse_m2 = 1.0 / m2;  // as kept per particle
+    ASSERT_EQ(effective_tangential_mass(inverse_m1 + inverse_m2, i1, i2, l1, l2),
               effective_tangential_mass(m1, m2, i1, i2, l1, l2));
     ContactLawInput in;
     in.area = uniform(1e-9, 1e-7);
     in.area_rate = uniform(-1e-4, 1e-4);
     in.length = l1 + l2;
-    in.reduced_mass = f.reduced_mass;
+    in.reduced_mass = m1 * m2 / (m1 + m2);
     in.tangential_mass = effective_tangential_mass(m1, m2, i1, i2, l1, l2);
     in.tangential_velocity = uniform(-0.1, 0.1);
     in.spring = uniform(-1.0, 1.0);
     in.dt = 1e-5;
     in.friction = 0.3;
-    const ContactLawResult from_masses = contact_law(in, mat), from_factors = contact_law(in, mat, f.damping_scale);
-    ASSERT_EQ(from_factors.normal_force, from_masses.normal_force);
-    ASSERT_EQ(from_factors.tangential_force, from_masses.tangential_force);
-    ASSERT_EQ(from_factors.spring, from_masses.spring);
-    ASSERT_EQ(from_factors.sliding, from_masses.sliding);
+    const ContactLawResult from_masses = contact_law(in, mat);
+    const ContactLawResult kept = contact_law(in, mat, damping_scale(m1, m2, mat.young));
+    ASSERT_EQ(kept.normal_force, from_masses.normal_force);
+    ASSERT_EQ(kept.tangential_force, from_masses.tangential_force);
+    ASSERT_EQ(kept.spring, from_masses.spring);
+    ASSERT_EQ(kept.sliding, from_masses.sliding);
   }
 }
 

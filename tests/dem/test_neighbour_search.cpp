@@ -56,9 +56,18 @@ TEST(NeighbourList, CoversEveryOverlappingPairWhileCentresMoveLessThanHalfTheSki
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) {
         const double reach = radii[i] + radii[j];
-        if ((centres[i] - centres[j]).squaredNorm() < reach * reach)
+        if ((centres[i] - centres[j]).squaredNorm() < reach * reach) {
           EXPECT_TRUE(pairs.count({static_cast<int>(i), static_cast<int>(j)})) << "step " << step << ": " << i << ", " << j;
+        }
       }
+    // The slots passed with the notes number the listed pairs 0, 1, …, pair_count() − 1 in visiting order (the DEM
+    // indexes its per-pair damping scales by them).
+    std::size_t next_slot = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      list.for_each_candidate_above_with_note(static_cast<std::int32_t>(i), [&](std::int32_t, std::uint8_t&, std::size_t slot) {
+        EXPECT_EQ(slot, next_slot++);
+      });
+    EXPECT_EQ(next_slot, list.pair_count());
     // Straight lines at 0.1·skin per step (crossing paths): skin/2 is reached after 5 steps (6 with round-off).
     for (std::size_t i = 0; i < n; ++i) centres[i] += 0.1 * skin * heading[i];
   }

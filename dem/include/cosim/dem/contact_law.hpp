@@ -79,20 +79,10 @@ inline double effective_tangential_mass(double inverse_mass_sum, double inertia1
   return 1.0 / (inverse_mass_sum + l1 * l1 / inertia1 + l2 * l2 / inertia2);
 }
 
-/// The factors of a particle pair's contact law that depend only on the two masses (kept per listed pair by the
-/// simulation instead of recomputed each step; bit-identical either way).
-struct PairMassFactors {
-  double reduced_mass = 0.0;      ///< m_red = m1·m2/(m1 + m2), kg/m
-  double damping_scale = 0.0;     ///< sqrt(Y·m_red) of eq. (2), kg/(m·s)
-  double inverse_mass_sum = 0.0;  ///< 1/m1 + 1/m2 of eq. (4), m/kg
-};
-inline PairMassFactors pair_mass_factors(double m1, double m2, double young) {
-  PairMassFactors f;
-  f.reduced_mass = m1 * m2 / (m1 + m2);
-  f.damping_scale = std::sqrt(young * f.reduced_mass);
-  f.inverse_mass_sum = 1.0 / m1 + 1.0 / m2;
-  return f;
-}
+/// The damping scale sqrt(Y·m_red) of eq. (2), kg/(m·s), for masses m1, m2 (kg/m): a function of the pair only, so
+/// the simulation keeps it per listed pair instead of recomputing a sqrt and a division per contact per step. The
+/// same bits as contact_law computes from ContactLawInput::reduced_mass = m1·m2/(m1 + m2).
+inline double damping_scale(double m1, double m2, double young) { return std::sqrt(young * (m1 * m2 / (m1 + m2))); }
 
 struct ContactLawInput {
   double area = 0.0;          ///< A, m²

@@ -111,7 +111,7 @@ class Simulation {
   };
 
   void update_world_outlines();
-  void update_pair_factors();
+  void update_damping_scales();
   void evaluate_forces(double t, bool initial);
   void add_pair_contacts(std::int32_t i, double dt_spring, double t_rate);
   void add_wall_contacts(std::int32_t i, const WallVelocities& walls, double dt_spring);
@@ -135,6 +135,7 @@ class Simulation {
   std::vector<Nordsieck> state_;
   std::vector<double> radius_;          ///< bounding-circle radius about the centroid, m
   std::vector<double> area_;            ///< particle area, m²
+  std::vector<double> inverse_mass_;    ///< 1/m, m/kg (eq. (4)'s masses' part is inverse_mass_[i] + inverse_mass_[j])
   double max_radius_ = 0.0;
   double velocity_limit_ = 0.0;         ///< sqrt(Y/ρ), m/s
   std::array<WallPlane, kWallCount> wall_planes_{};  ///< the box walls (fixed: only their dummy velocity changes)
@@ -151,10 +152,11 @@ class Simulation {
   std::vector<double> external_torque_;
 
   NeighbourList neighbours_;
-  /// Per listed Verlet pair (by slot) its mass factors of the contact law, for the list of build
-  /// pair_factors_build_ (a function of the masses only: not state).
-  std::vector<PairMassFactors> pair_factors_;
-  std::int64_t pair_factors_build_ = 0;
+  /// Per listed Verlet pair (by slot) the damping scale sqrt(Y·m_red) of eq. (2), kg/(m·s), for the list of build
+  /// damping_scale_build_ (a function of the masses only: not state). 8 bytes per pair: the 10k case is
+  /// memory-bound (docs/performance.md, session 5).
+  std::vector<double> damping_scale_;
+  std::int64_t damping_scale_build_ = 0;
   std::vector<ContactHistory> history_, next_history_;
   std::size_t history_cursor_ = 0;
   std::vector<Contact> contacts_;
