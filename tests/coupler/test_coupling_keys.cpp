@@ -82,7 +82,7 @@ TEST(CouplingKeys, BadPulseWindowKeysNameFileLineColumnAndKey) {
 
 // The error-controlled step's tolerance (fluid_step_policy.hpp): default, round trip, range [0, 1).
 TEST(CouplingKeys, LoadToleranceHasADefaultSurvivesTheResolvedYamlAndNamesBadValues) {
-  EXPECT_EQ(parse_scenario(kBase, "test.yaml").coupling.load_tolerance, 2.0e-3);
+  EXPECT_EQ(parse_scenario(kBase, "test.yaml").coupling.load_tolerance, 2.0e-2);
   const auto s = parse_scenario(kBase + "coupling: {every: 15, load_tolerance: 5.0e-3}\n", "test.yaml");
   EXPECT_EQ(s.coupling.load_tolerance, 5.0e-3);
   EXPECT_EQ(parse_scenario(s.resolved_yaml, "test.yaml").coupling, s.coupling);

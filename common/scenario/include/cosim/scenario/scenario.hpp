@@ -206,8 +206,8 @@ struct Coupling {
   double pulse_lead = 0.0;     ///< s before each pulse start where the pulse window begins (>= 0, default 0)
   double pulse_tail = 1.0e-3;  ///< s after each pulse end where the pulse window ends (>= 0, default 1e-3)
   /// With tapping: outside the pulse windows the fluid step is chosen so the predicted relative load error of the
-  /// next fluid step stays below this ([0, 1), 0 = off: the fixed ramp; default 2e-3; fluid_step_policy.hpp)
-  double load_tolerance = 2.0e-3;
+  /// next fluid step stays below this ([0, 1), 0 = off: the fixed ramp; default 2e-2: docs/coupling.md; fluid_step_policy.hpp)
+  double load_tolerance = 2.0e-2;
   CouplingForces forces = CouplingForces::hold;  ///< fluid forces between solves: held or linearly extrapolated
   /// explicit: one fluid and one DEM solve per coupled step; implicit: Aitken-relaxed sub-iterations of both until
   /// the loads agree to `tolerance` (docs/coupling.md)
