@@ -21,10 +21,12 @@ fluid:     {density: 1000, viscosity: 1.0, core_ratio: 0.72, mesh_size: 2.0e-3, 
 # pores it gives Newton's loads within 9.4e-4 of the largest load at every fluid step of the first pulse, for
 # 0.8x its CPU (docs/reproduction.md, "The fluid scheme").
 # fluid.wall_velocity: its default, tangential (the fluid takes only the walls' tangential dummy velocity)
-coupling:  {every: 15, every_in_pulse: 1, pulse_lead: 1.0e-4, pulse_tail: 2.0e-3, forces: hold, timeout: 600}
+coupling:  {every: 15, every_in_pulse: 1, pulse_lead: 1.0e-4, pulse_tail: 2.0e-3, load_tolerance: 2.0e-2, forces: hold,
+            timeout: 600}
 # The fluid-step policy (docs/coupling.md): one fluid step per DEM step from 0.1 ms before each pulse to 2 ms after
-# it (k = 10 is 30 % off k = 1 in a pulse), ramped x2 per step to 15 DEM steps (1.5e-4 s) between pulses, where
-# k = 15 is within 3.2e-3 of k = 1 from 12 ms after a pulse on (docs/coupling.md). output.interval 1.5e-3 s is a
+# it (k = 10 is 30 % off k = 1 in a pulse); outside these windows the span is chosen from the last fluid step's
+# relative load change on the ladder 1, 2, 4, 8, 15 DEM steps (load_tolerance 2e-2: every frame of the first 22.5 ms
+# within 5.8e-3 of k = 1, and k = 15 within 3.2e-3 of k = 1 from 12 ms after a pulse on; docs/coupling.md). output.interval 1.5e-3 s is a
 # multiple of 15 DEM steps, so frames do not break the 15-step rhythm (each change of the fluid step is a fresh
 # factorization). Held loads: extrapolated ones blew up in a pulse (docs/reproduction.md). timeout: on a loaded
 # machine the first fluid step (mesh, factorization) takes minutes.
