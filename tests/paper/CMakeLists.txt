@@ -8,24 +8,16 @@ if(COSIM_SANITIZE)
 endif()
 math(EXPR PAPER_TIMEOUT "240 * ${PAPER_TIMEOUT_SCALE}")
 if(DEBIAN_PYTHON3)
-  add_test(NAME paper.friction_ordering
-           COMMAND ${DEBIAN_PYTHON3} -m unittest -v test_friction_ordering
-           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
-  set_tests_properties(paper.friction_ordering PROPERTIES LABELS system TIMEOUT ${PAPER_TIMEOUT}
-    ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;COSIM_TIMEOUT_SCALE=${PAPER_TIMEOUT_SCALE}")
-endif()
-if(DEBIAN_PYTHON3)
-  add_test(NAME paper.narrow_wall_friction
-           COMMAND ${DEBIAN_PYTHON3} -m unittest -v test_narrow_wall_friction
-           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
-  set_tests_properties(paper.narrow_wall_friction PROPERTIES LABELS system TIMEOUT ${PAPER_TIMEOUT}
-    ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;COSIM_TIMEOUT_SCALE=${PAPER_TIMEOUT_SCALE}")
-endif()
-if(DEBIAN_PYTHON3)
-  # The coupled run needs the fluid too: `coupler` starts the `dem` and `fluid` next to it.
-  add_test(NAME paper.immersed_drainage
-           COMMAND ${DEBIAN_PYTHON3} -m unittest -v test_immersed_drainage
-           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
-  set_tests_properties(paper.immersed_drainage PROPERTIES LABELS system TIMEOUT ${PAPER_TIMEOUT}
-    ENVIRONMENT "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_COUPLER=$<TARGET_FILE:coupler>;COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;COSIM_TIMEOUT_SCALE=${PAPER_TIMEOUT_SCALE}")
+  # One unittest module per test; `environment` names the executables it drives (`coupler` starts the `dem` and
+  # `fluid` next to it).
+  function(cosim_add_paper_test name module environment)
+    add_test(NAME ${name} COMMAND ${DEBIAN_PYTHON3} -m unittest -v ${module}
+             WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+    set_tests_properties(${name} PROPERTIES LABELS system TIMEOUT ${PAPER_TIMEOUT}
+      ENVIRONMENT "${environment};COSIM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;COSIM_TIMEOUT_SCALE=${PAPER_TIMEOUT_SCALE}")
+  endfunction()
+  cosim_add_paper_test(paper.friction_ordering test_friction_ordering "COSIM_DEM=$<TARGET_FILE:dem>")
+  cosim_add_paper_test(paper.narrow_wall_friction test_narrow_wall_friction "COSIM_DEM=$<TARGET_FILE:dem>")
+  cosim_add_paper_test(paper.immersed_drainage test_immersed_drainage
+                       "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_COUPLER=$<TARGET_FILE:coupler>")
 endif()
