@@ -59,7 +59,8 @@ TEST(BlowUp, CoupledDemBlowUpNamesTheDemSolverTheStepTheParticleAndASmallerDt) {
 }
 
 // Under sub-cycling (up to 4 DEM steps per coupler request: the default packing in the drag-law fluid, dt = 3e-4 s,
-// 8x the stable step) the diagnosis counts in one unit, DEM steps, with the simulated time: the coupler's "DEM
+// 8x the stable step; `load_tolerance: 0`, the fixed ramp, so that the first requests span 4 steps: the
+// error-controlled step would start at 1 and the blow-up come before it grows) the diagnosis counts in one unit, DEM steps, with the simulated time: the coupler's "DEM
 // step N (t = N dt)", the request for DEM steps N+1 to N+k (t = N dt to (N+k) dt, 1 < k <= 4), and the blow-up "at
 // step M (t = M dt)" inside it. Before, the two counts had no unit and disagreed ("step 0 (t = 0 s): ... 'dem'
 // failed in step 0: DEM blow-up at step 2").
@@ -69,7 +70,7 @@ TEST(BlowUp, UnderSubCyclingTheCouplerAndTheDemNameTheSameStepWithItsTime) {
   const Result r = run("coupler", "run '" + (kSource / "scenarios/default.yaml").string() +
                                       "' --set time.dt=3e-4 --set time.end=0.1 --set 'fluid={density: 1000, viscosity: "
                                       "1.0e-3, mesh_size: 0.01, core_ratio: 0.72}' --set 'coupling={fluid_solver: "
-                                      "drag-law, drag_coefficient: 2.0, every: 4}' --out run.h5", dir);
+                                      "drag-law, drag_coefficient: 2.0, every: 4, load_tolerance: 0}' --out run.h5", dir);
   EXPECT_NE(r.exit_code, 0);
   const std::regex diagnosis("DEM step ([0-9]+) \\(t = ([-0-9.e+]+) s\\): .*the request for DEM steps ([0-9]+) to "
                              "([0-9]+) \\(t = ([-0-9.e+]+) to ([-0-9.e+]+) s\\) failed: DEM blow-up at step ([0-9]+) "
