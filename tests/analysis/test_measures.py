@@ -242,6 +242,25 @@ class Chain(unittest.TestCase):
             self.assertEqual(run.position[:, 1, 1].tolist(), [0.0, 0.2, 0.25, 0.4])
             self.assertEqual(read_run_or_chain(str(a)).series_time.tolist(), [0.0, 0.1, 0.2])
 
+    def test_a_segment_killed_after_its_checkpoint_overlaps_its_continuation(self):
+        # a was killed at 0.4 after its checkpoint at 0.2; b continues from 0.2 and writes 0.2-0.4 again, the same
+        # rows (restarts are bit-exact): each is kept once. A continuation whose rows differ there is refused.
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            a, b, c = Path(d) / "a.h5", Path(d) / "b.h5", Path(d) / "c.h5"
+            write_segment(a, [0.0, 0.1, 0.2, 0.3, 0.4], [0.0, 0.2, 0.4])
+            write_segment(b, [0.2, 0.3, 0.4, 0.5], [0.2, 0.4, 0.5])
+            run = read_run_or_chain(f"{a}+{b}")
+            self.assertEqual(run.series_time.tolist(), [0.0, 0.1, 0.2, 0.3, 0.4, 0.5])
+            self.assertEqual(run.frame_time.tolist(), [0.0, 0.2, 0.4, 0.5])
+            self.assertEqual(run.position[:, 0, 1].tolist(), [0.0, 0.2, 0.4, 0.5])
+            write_segment(c, [0.2, 0.3, 0.4, 0.5], [0.2, 0.4, 0.5])
+            import h5py
+            with h5py.File(c, "r+") as f:
+                f["/series/com"][2, 1] = 0.4 + 1e-9  # another trajectory at 0.4
+            with self.assertRaisesRegex(RunFileError, "differ where they overlap"):
+                read_run_or_chain(f"{a}+{c}")
+
     def test_overlapping_or_foreign_segments_are_refused(self):
         import tempfile
         with tempfile.TemporaryDirectory() as d:
@@ -249,10 +268,89 @@ class Chain(unittest.TestCase):
             write_segment(a, [0.0, 0.1, 0.2], [0.0, 0.2])
             write_segment(b, [0.1, 0.3], [0.1, 0.3])
             write_segment(c, [0.2, 0.3], [0.2, 0.3], mass=(1.0, 3.0))
-            with self.assertRaisesRegex(RunFileError, "before"):
-                read_run_or_chain(f"{a}+{b}")
+            with self.assertRaisesRegex(RunFileError, "before .* differ where they overlap"):
+                read_run_or_chain(f"{a}+{b}")  # b has no row at 0.2, which a has: not a's continuation
             with self.assertRaisesRegex(RunFileError, "other particles"):
                 read_run_or_chain(f"{a}+{c}")
+
+
+def write_tapped_run(path, t_series, t_frames, amplitude, duration, start, period):
+    """A run file of two square particles resting on the floor (side 2 mm) that follow the floor's half-sine
+    pulse velocity v = A·sin(π·τ/T) exactly in every pulse, and one particle above them that never moves."""
+    import h5py
+    t_frames = np.asarray(t_frames)
+    tau = (t_frames - start) % period
+    in_pulse = (t_frames >= start) & (tau <= duration)
+    vy = np.where(in_pulse, amplitude * np.sin(np.pi * np.minimum(tau, duration) / duration), 0.0)
+    m, n = len(t_frames), len(t_series)
+    pos = np.zeros((m, 3, 2))
+    pos[:, :, 0] = [0.002, 0.006, 0.004]
+    pos[:, :2, 1] = 0.001 - 1e-7   # outline reaches the floor: in the lowest layer
+    pos[:, 2, 1] = 0.003
+    vel = np.zeros((m, 3, 2))
+    vel[:, :2, 1] = vy[:, None]
+    square = np.array([[-1e-3, -1e-3], [1e-3, -1e-3], [1e-3, 1e-3], [-1e-3, 1e-3]])
+    scenario = (f"box: {{width: 0.008, height: 0.01}}\ngravity: [0.0, -9.81]\n"
+                f"tapping: {{walls: bottom, amplitude: {amplitude}, duration: {duration}, period: {period}, "
+                f"shape: half-sine, start: {start}}}\nmaterial: {{density: 5000, young: 1.0e6}}\n")
+    with h5py.File(path, "w") as f:
+        f.create_dataset("/scenario", data=scenario)
+        f.create_dataset("/series/time", data=t_series)
+        f.create_dataset("/series/com", data=np.column_stack([np.full(n, 0.004), np.full(n, 0.0017)]))
+        for k in ("kinetic_energy", "potential_energy"):
+            f.create_dataset(f"/series/{k}", data=np.zeros(n))
+        f["/series"].attrs["rows"] = n
+        f.create_dataset("/frames/time", data=t_frames)
+        f.create_dataset("/frames/position", data=pos)
+        f.create_dataset("/frames/velocity", data=vel)
+        f.create_dataset("/frames/angle", data=np.zeros((m, 3)))
+        f["/frames"].attrs["count"] = m
+        f.create_dataset("/particles/vertices", data=np.vstack([square] * 3))
+        f.create_dataset("/particles/offsets", data=[0, 4, 8, 12])
+        f.create_dataset("/particles/mass", data=[0.02, 0.02, 0.02])
+
+
+class AnalyzeCommand(unittest.TestCase):
+    def test_pulses_csv_has_the_closed_form_accelerations_of_every_resolved_pulse(self):
+        # Floor particles that follow v = A·sin(π·τ/T): a = A·π/T·cos(π·τ/T), so Γ̄ = (1/T)∫max(a, 0)dτ/g =
+        # A/(T·g) and Γ_max = A·π/(T·g). A = g·T gives Γ̄ = 1 and Γ_max = π. Central differences over 100 steps
+        # per pulse: the peak is at τ = dt, the difference over [0, 2dt], sin(2x)/(2x) of the true value with
+        # x = π·dt/T, i.e. (2π·dt/T)²/6 = 6.6e-4 relative low; Γ̄ is off by the trapezoid over the kink at T/2
+        # and the pulse's ends (≤ dt/T = 1e-2 relative; measured 0.992). Written as two segments that overlap by 5 ms (a run killed after its
+        # checkpoint and continued from it), every step around pulses 1 and 2 and 1 ms frames otherwise.
+        import csv
+        import subprocess
+        import tempfile
+        T, dt, g = 1.0e-3, 1.0e-5, 9.81
+        A = g * T
+        start, period = 0.01, 0.04
+        def frames(t0, t1):
+            coarse = np.round(np.arange(t0, t1 + 1e-12, 1e-3), 9)
+            fine = [np.round(np.arange(p - 2e-3, p + 5e-3 + 1e-12, dt), 9) for p in (start, start + period)]
+            t = np.unique(np.concatenate([coarse] + fine))
+            return t[(t >= t0 - 1e-12) & (t <= t1 + 1e-12)]
+        with tempfile.TemporaryDirectory() as d:
+            a, b, out = Path(d) / "a.h5", Path(d) / "b.h5", Path(d) / "an"
+            ta, tb = frames(0.0, 0.035), frames(0.030, 0.08)
+            write_tapped_run(a, ta, ta, A, T, start, period)
+            write_tapped_run(b, tb, tb, A, T, start, period)
+            tool = Path(__file__).resolve().parents[2] / "tools" / "analyze"
+            done = subprocess.run(["/usr/bin/python3", str(tool), "compare", f"{a}+{b}", "--label", "tapped",
+                                   "--out", str(out)], capture_output=True, text=True, timeout=100)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            with (out / "pulses.csv").open() as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([(r["label"], r["pulse"]) for r in rows], [("tapped", "1"), ("tapped", "2")])
+            for r, t_pulse in zip(rows, (start, start + period)):
+                self.assertAlmostEqual(float(r["start_s"]), t_pulse, places=9)
+                self.assertEqual(r["layer_particles"], "2")
+                self.assertAlmostEqual(float(r["gamma_mean"]), 1.0, delta=1e-2)
+                self.assertAlmostEqual(float(r["layer_gamma_mean"]), 1.0, delta=1e-2)
+                self.assertAlmostEqual(float(r["gamma_max"]), np.pi, delta=np.pi * 1e-3)
+            with (out / "com.csv").open() as f:
+                com = list(csv.DictReader(f))
+            self.assertEqual(len(com), len(np.unique(np.concatenate([ta, tb]))))  # the overlap once
+            self.assertTrue(all(abs(float(c["com_scaled"]) - 1.0) < 1e-12 for c in com))
 
 
 if __name__ == "__main__":

@@ -92,11 +92,22 @@ def read_run(path) -> Run:
     return run
 
 
+def _overlap_agrees(t_prev, v_prev, t_next, v_next) -> bool:
+    """Whether the rows of the previous segment at or after the next one's start are the next one's first rows:
+    the same times, and the same values to round-off (a restart continues bit for bit)."""
+    tail, head = t_prev >= t_next[0] - 1e-9, t_next <= t_prev[-1] + 1e-9
+    if tail.sum() != head.sum() or not np.allclose(t_prev[tail], t_next[head], rtol=0, atol=1e-9):
+        return False
+    a, b = v_prev[tail], v_next[head]
+    return bool(np.all(np.abs(a - b) <= 1e-12 * np.maximum(1.0, np.abs(a))))
+
+
 def read_chain(paths) -> Run:
     """One run from the files of its consecutive segments (a run continued with `coupler run --restart`, each
-    segment with its own output window): series and frames joined in time order, a row at or before the end of
-    the previous segment dropped (a restart may write the checkpoint's state again). The scenario is the first
-    segment's; the segments must hold the same particles."""
+    segment with its own output window): series and frames joined in time order. Where a segment starts before
+    the previous one ends (a restart repeats the checkpoint's row; a run killed after its last checkpoint wrote
+    rows its continuation writes again), the rows in both must agree, and are kept once. The scenario is the
+    first segment's; the segments must hold the same particles."""
     runs = [read_run(p) for p in paths]
     first = runs[0]
     for r in runs[1:]:
@@ -105,9 +116,15 @@ def read_chain(paths) -> Run:
     series = {k: [getattr(first, k)] for k in ("series_time", "com", "kinetic_energy", "potential_energy")}
     frames = {k: [getattr(first, k)] for k in ("frame_time", "position", "angle", "velocity")}
     for prev, r in zip(runs, runs[1:]):
-        s_end, f_end = series["series_time"][-1][-1], frames["frame_time"][-1][-1]
-        if r.series_time[0] < s_end - 1e-6:
-            raise RunFileError(f"{r.path}: starts at {r.series_time[0]} s, before {prev.path} ends ({s_end} s)")
+        s_time, s_com = np.concatenate(series["series_time"]), np.concatenate(series["com"])
+        f_time, f_pos = np.concatenate(frames["frame_time"]), np.concatenate(frames["position"])
+        s_end, f_end = s_time[-1], f_time[-1]
+        if r.series_time[0] < s_end + 1e-9 and not _overlap_agrees(s_time, s_com, r.series_time, r.com):
+            raise RunFileError(f"{r.path}: starts at {r.series_time[0]} s, before {prev.path} ends ({s_end} s), "
+                               "and their rows differ where they overlap (/series): not its continuation")
+        if r.frame_time[0] < f_end + 1e-9 and not _overlap_agrees(f_time, f_pos, r.frame_time, r.position):
+            raise RunFileError(f"{r.path}: starts at {r.frame_time[0]} s, before {prev.path} ends ({f_end} s), "
+                               "and their frames differ where they overlap (/frames): not its continuation")
         keep_s, keep_f = r.series_time > s_end + 1e-9, r.frame_time > f_end + 1e-9
         for k in series:
             series[k].append(getattr(r, k)[keep_s])
