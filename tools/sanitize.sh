@@ -44,7 +44,8 @@ export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer)
 
-# The same suite as the Release step, the same exclusion (tools/test.sh); COSIM_SANITIZE scales the timeouts.
+# The same suite as the Release step, the same exclusion (tools/test.sh), but for the tests a sanitized build does
+# not register (paper.immersed_tap_ordering: tests/paper/CMakeLists.txt); COSIM_SANITIZE scales the timeouts.
 ctest --test-dir "$build" --output-on-failure --timeout 900 -j "$jobs" -E '^SigkillStress\.'
 tested=$(date +%s)
 

@@ -20,4 +20,10 @@ if(DEBIAN_PYTHON3)
   cosim_add_paper_test(paper.narrow_wall_friction test_narrow_wall_friction "COSIM_DEM=$<TARGET_FILE:dem>")
   cosim_add_paper_test(paper.immersed_drainage test_immersed_drainage
                        "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_COUPLER=$<TARGET_FILE:coupler>")
+  # Four runs, two of them coupled through a pulse (50 s of CPU in Release): in the Release suite only; the
+  # sanitizers see the same coupled path in paper.immersed_drainage.
+  if(NOT COSIM_SANITIZE)
+    cosim_add_paper_test(paper.immersed_tap_ordering test_immersed_tap_ordering
+                         "COSIM_DEM=$<TARGET_FILE:dem>;COSIM_COUPLER=$<TARGET_FILE:coupler>")
+  endif()
 endif()

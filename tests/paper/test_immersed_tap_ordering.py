@@ -1,0 +1,121 @@
+"""Paper Secs. 7.1–7.2 (Figs. 9–10), shortened to one pulse of a 60-polygon packing: under bottom tapping and under
+whole-boundary tapping, the immersed packing moves less than the dry one, and the dry centre of mass ends lower ("the
+center of mass of the dry system falls faster"; "the high viscosity slowed down the compaction").
+
+The packing `scenarios/prepared/small-springs.h5` (0.03 m wide, about as high: the shape of the paper's wide system,
+settled at 5000 kg/m³ to 1e-10 J/m, springs stored, so both runs start at rest). The dry run is at 5000 kg/m³, the
+immersed one at 5518 = 5000 + c²·ρ_f: buoyancy acts on the cores (core ratio c = 0.72), so both put exactly the
+settled contact load on the same contacts and neither consolidates (docs/reproduction.md: the wide packing at 5518
+moves by +3.8e-7 in the 10 ms before its pulse). One half-sine pulse of the paper's amplitude (0.78 m/s, 1 ms) at
+5 ms, end 20 ms after it.
+
+Why the immersed packing must move less, known in advance. A core moving relative to the pore fluid feels Darcy's
+drag μ_f/K per unit volume of relative flux: its relative velocity relaxes in τ_D = ρ_s·K/μ_f. With the packing's
+Kozeny–Carman permeability at its largest credible value (constant 5, test_immersed_drainage.py) K ≤ 1.3e-7 m², so
+τ_D ≤ 0.7 ms, shorter than the pulse: the immersed packing is overdamped and can move only as fast as the pore fluid
+flows through it over an impermeable floor, while the dry packing rings on its elastic time (a few ms, Fig. 9's
+oscillations). The test computes τ_D from the packing and requires it to be below the pulse duration (else the
+premise fails and so does the test), and then asserts the orderings:
+
+* the largest excursion of the immersed centre of mass from its pre-pulse height, over the 20 ms after the pulse, is
+  below the dry one's, for both kinds of tapping;
+* at the end, the dry centre of mass is below the immersed one (it fell further), for both kinds of tapping;
+* and the runs did something: the dry excursion is at least a hundred times the settled packing's drift over the
+  5 ms before the pulse.
+
+These hold with margins of 5–40× in the hand runs (docs/reproduction.md, "CI versions"). `fluid.mesh_size` 4 mm as
+in test_immersed_drainage.py (the pore throats are meshed at their own size either way).
+"""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from test_immersed_drainage import (CORE_RATIO, KOZENY, PACKING, RHO0, RHO_FLUID, VISCOSITY, WIDTH, executable,
+                                    packing_geometry)
+
+RHO_IMMERSED = RHO0 + CORE_RATIO ** 2 * RHO_FLUID      # 5518.4 kg/m³: the dry run's contact load
+PULSE, DURATION, AMPLITUDE = 5.0e-3, 1.0e-3, 0.78     # s, s, m/s (the paper's pulse)
+END = PULSE + DURATION + 19.0e-3                      # s: 20 ms after the pulse starts
+
+SCENARIO = f"""time:      {{end: {END}, dt: 1.0e-5}}
+box:       {{width: {WIDTH}, height: 0.2}}
+gravity:   [0.0, -9.81]
+material:  {{density: DENSITY, young: 1.0e6, damping: 1.5, friction: 0.3, tangential_ratio: 0.285714}}
+tapping:   {{walls: WALLS, amplitude: {AMPLITUDE}, duration: {DURATION}, period: 0.4, shape: half-sine, start: {PULSE}}}
+particles: {{from: {PACKING}}}
+output:    {{interval: 5.0e-4, xdmf: false}}
+"""
+FLUID = f"""fluid:     {{density: {RHO_FLUID}, viscosity: {VISCOSITY}, core_ratio: {CORE_RATIO}, mesh_size: 4.0e-3, top: open, scheme: semi-implicit}}
+coupling:  {{every: 10, every_in_pulse: 1, pulse_lead: 1.0e-4, pulse_tail: 2.0e-3, load_tolerance: 2.0e-2, forces: hold,
+            timeout: 600}}
+"""
+
+
+def com_history(path: Path):
+    """Times and the centre of mass relative to its value at the pulse start: y(t)/y(t_pulse) − 1."""
+    with h5py.File(path, "r") as f:
+        n = int(f["/series"].attrs["rows"])
+        t, y = f["/series/time"][:n], f["/series/com"][:n, 1]
+    i = int(np.searchsorted(t, PULSE - 1e-9))          # the row at the pulse start
+    return t, y / y[i] - 1.0, y[i] / y[0] - 1.0
+
+
+class ImmersedTapOrdering(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        dem, coupler = executable("COSIM_DEM"), executable("COSIM_COUPLER")
+        scratch = Path(os.environ.get("COSIM_SCRATCH", tempfile.gettempdir()))
+        scratch.mkdir(parents=True, exist_ok=True)
+        d = Path(tempfile.mkdtemp(prefix="tap-ordering-", dir=scratch))
+        jobs = {}
+        for walls in ("bottom", "all"):
+            for kind, rho, exe in (("dry", RHO0, dem), ("immersed", RHO_IMMERSED, coupler)):
+                name = f"{kind}-{walls}"
+                scenario = d / f"{name}.yaml"
+                scenario.write_text(SCENARIO.replace("DENSITY", repr(rho)).replace("WALLS", walls)
+                                    + (FLUID if kind == "immersed" else ""))
+                out = d / f"{name}.h5"
+                jobs[name] = (out, subprocess.Popen([exe, "run", str(scenario), "--out", str(out), "--force",
+                                                     "--log-level", "warn"],
+                                                    stdout=subprocess.DEVNULL, stderr=subprocess.PIPE))
+        cls.runs = {}
+        for name, (out, proc) in jobs.items():
+            _, err = proc.communicate(timeout=300 * float(os.environ.get("COSIM_TIMEOUT_SCALE", "1")))
+            if proc.returncode != 0:
+                raise RuntimeError(f"{name} run failed ({proc.returncode}): {err.decode()}")
+            t, change, drift = com_history(out)
+            after = t >= PULSE - 1e-9
+            cls.runs[name] = {"excursion": float(np.abs(change[after]).max()), "final": float(change[-1]),
+                              "drift": abs(drift)}
+        phi, eps, surface, _ = packing_geometry()
+        cls.relaxation = RHO_IMMERSED * eps ** 3 / (KOZENY * surface ** 2) / VISCOSITY   # τ_D = ρ_s·K_max/μ_f, s
+        print("\nτ_D = %.2e s; relative centre-of-mass change, 20 ms after the pulse: " % cls.relaxation
+              + ", ".join(f"{n} {r['final']:+.2e} (largest excursion {r['excursion']:.2e}, pre-pulse drift "
+                          f"{r['drift']:.1e})" for n, r in cls.runs.items()), file=sys.stderr)
+
+    def test_the_immersed_packing_is_overdamped(self):
+        self.assertLess(self.relaxation, DURATION)
+
+    def test_the_dry_runs_move(self):
+        for walls in ("bottom", "all"):
+            dry = self.runs[f"dry-{walls}"]
+            self.assertGreater(dry["excursion"], 100.0 * dry["drift"], walls)
+
+    def test_the_immersed_packing_moves_less(self):
+        for walls in ("bottom", "all"):
+            self.assertLess(self.runs[f"immersed-{walls}"]["excursion"], self.runs[f"dry-{walls}"]["excursion"], walls)
+
+    def test_the_dry_centre_of_mass_falls_further(self):
+        for walls in ("bottom", "all"):
+            self.assertLess(self.runs[f"dry-{walls}"]["final"], self.runs[f"immersed-{walls}"]["final"], walls)
+            self.assertLess(self.runs[f"dry-{walls}"]["final"], 0.0, walls)
+
+
+if __name__ == "__main__":
+    unittest.main()
