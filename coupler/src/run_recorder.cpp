@@ -1,11 +1,13 @@
 #include "cosim/coupler/run_recorder.hpp"
 
+#include "cosim/output/output_window.hpp"
+
 #include <cmath>
 
 namespace cosim::coupler {
 
 bool OutputSchedule::due(double time) const {
-  if (window_ && time >= window_->start - half_step_ && time <= window_->end + half_step_) return true;
+  if (window_ && output::in_output_window(time, window_->start, window_->end, window_->period, half_step_)) return true;
   return time >= next_ - half_step_;
 }
 

@@ -42,7 +42,10 @@ Prepared load(const CommandOptions& options) {
 OutputSchedule schedule_of(const scenario::Scenario& s) {
   OutputSchedule schedule;
   schedule.interval = s.output.interval;
-  if (s.output.window) schedule.window = std::make_pair(s.output.window->start, s.output.window->end);
+  if (s.output.window) {
+    schedule.window = std::make_pair(s.output.window->start, s.output.window->end);
+    schedule.window_period = s.output.window->period;
+  }
   return schedule;
 }
 

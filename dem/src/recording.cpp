@@ -1,5 +1,7 @@
 #include "cosim/dem/recording.hpp"
 
+#include "cosim/output/output_window.hpp"
+
 #include <chrono>
 #include <cmath>
 
@@ -89,7 +91,8 @@ DriveResult drive(Simulation& sim, double end_time, const OutputSchedule& schedu
   double& next_output = at.next_output;
   std::int64_t& last_recorded = at.last_recorded;
   const auto due = [&] {
-    if (schedule.window && sim.time() >= schedule.window->first - half_step && sim.time() <= schedule.window->second + half_step)
+    if (schedule.window && output::in_output_window(sim.time(), schedule.window->first, schedule.window->second,
+                                                    schedule.window_period, half_step))
       return true;
     return sim.time() >= next_output - half_step;
   };

@@ -28,6 +28,7 @@
 #include "cosim/fluid/pore_flow.hpp"
 #include "cosim/fluid/pore_flow_scenario.hpp"
 #include "cosim/output/logging.hpp"
+#include "cosim/output/output_window.hpp"
 #include "cosim/output/progress.hpp"
 #include "cosim/output/run_file.hpp"
 #include "cosim/output/summary.hpp"
@@ -222,7 +223,8 @@ int run(const RunArguments& args) {
       seconds.factor += step.seconds.factor;
       seconds.solve += step.seconds.solve;
 
-      const bool in_window = s.output.window && t >= s.output.window->start - 1e-12 && t <= s.output.window->end + 1e-12;
+      const bool in_window = s.output.window && output::in_output_window(t, s.output.window->start, s.output.window->end,
+                                                                         s.output.window->period, 1e-12);
       if (t >= next_output - 1e-9 * dt || in_window || n == steps) {
         const auto phase = Clock::now();
         if (flow->mesh_version() != written_version) {

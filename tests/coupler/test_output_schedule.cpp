@@ -41,5 +41,22 @@ TEST(OutputSchedule, WritesEveryStateInsideTheWindow) {
   EXPECT_EQ(count, 5);
 }
 
+TEST(OutputSchedule, WritesEveryStateInsideEachRepeatOfAPeriodicWindow) {
+  // output.window_period: the window [0.2, 0.3] again every 1.0 s ([1.2, 1.3], [2.2, 2.3]); steps of 0.05 s.
+  scenario::Output o;
+  o.interval = 10.0;
+  o.window = scenario::TimeWindow{0.2, 0.3, 1.0};
+  const double dt = 0.05;
+  OutputSchedule s(o, 0.0, dt);
+  std::vector<int> written;
+  for (int n = 0; n <= 50; ++n) {
+    if (s.due(n * dt)) {
+      written.push_back(n);
+      s.written(n * dt);
+    }
+  }
+  EXPECT_EQ(written, (std::vector<int>{0, 4, 5, 6, 24, 25, 26, 44, 45, 46}));
+}
+
 }  // namespace
 }  // namespace cosim::coupler

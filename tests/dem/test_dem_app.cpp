@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace {
 
@@ -74,6 +76,38 @@ TEST(DemApp, DefaultScenarioShortRunWritesTheRunFileAndJson) {
   const auto size = fs::file_size(dir / "run.h5");
   EXPECT_EQ(run("run '" + (kScenarios / "default.yaml").string() + "' --set time.end=0.01 --out run.h5", dir).exit_code, 3);
   EXPECT_EQ(fs::file_size(dir / "run.h5"), size);
+}
+
+TEST(DemApp, APeriodicWindowWritesEveryStepOfEachRepeat) {
+  // output.window [4, 5] ms repeated every 10 ms (output.window_period) over 26 ms, output.interval 1 s: the
+  // frames are t = 0, every step of [4, 5], [14, 15] and [24, 25] ms, and the last state; each repeat holds the
+  // same run of consecutive steps, 1 ms / dt + 1 of them (within one: the window edges need not fall on steps).
+  const fs::path dir = fresh_dir("periodic-window");
+  const Result r = run("run '" + (kScenarios / "default.yaml").string() +
+                           "' --set time.end=0.026 --set output.interval=1 --set 'output.window=[0.004,0.005]'"
+                           " --set output.window_period=0.01 --out run.h5",
+                       dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const cosim::output::RunFileReader reader(dir / "run.h5");
+  std::vector<std::vector<std::int64_t>> repeats(3);
+  std::vector<double> dts;
+  for (std::size_t i = 1; i + 1 < reader.frame_count(); ++i) {
+    const auto frame = reader.frame(i);
+    const auto k = static_cast<std::size_t>(std::floor(frame.time / 0.01));
+    ASSERT_LT(k, 3u) << frame.time;
+    EXPECT_GE(frame.time, 0.004 + 0.01 * k - 1e-9) << frame.time;
+    EXPECT_LE(frame.time, 0.005 + 0.01 * k + 1e-9) << frame.time;
+    repeats[k].push_back(frame.step);
+  }
+  const auto first = reader.frame(1), second = reader.frame(2);
+  const double dt = second.time - first.time;
+  EXPECT_NEAR(reader.frame(reader.frame_count() - 1).time, 0.026, dt);  // the last step at or before time.end
+  for (const auto& steps : repeats) {
+    ASSERT_FALSE(steps.empty());
+    for (std::size_t j = 1; j < steps.size(); ++j) EXPECT_EQ(steps[j], steps[j - 1] + 1);
+    EXPECT_NEAR(static_cast<double>(steps.size()), static_cast<double>(repeats[0].size()), 1.0);
+    EXPECT_NEAR(static_cast<double>(steps.size()), 1e-3 / dt + 1.0, 1.0);
+  }
 }
 
 TEST(DemApp, PreparedPackingIsTheInitialStateOfAFromRun) {

@@ -83,7 +83,7 @@ particles:
       angular_velocity: 3.0
     - vertices: [[-0.001, -0.001], [-0.001, 0.001], [0.001, 0.001], [0.001, -0.001]]   # clockwise
       position: [0.02, 0.02]
-output: {file: out/run.h5, interval: 2.0e-3, window: [0.4, 0.402], xdmf: false}
+output: {file: out/run.h5, interval: 2.0e-3, window: [0.4, 0.402], window_period: 0.4, xdmf: false}
 fluid:
   density: 1000
   viscosity: 1.0

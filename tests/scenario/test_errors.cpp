@@ -114,6 +114,13 @@ TEST(ScenarioErrors, OutOfRangeNumbers) {
             "test.yaml:7:27: tapping.count: must be an integer >= 1, got 0");
   EXPECT_EQ(error_of(kMinimal + "output: {window: [0.5, 0.4]}\n"),
             "test.yaml:7:10: output.window: must be [t0, t1] with 0 <= t0 < t1, got [0.5, 0.4]");
+  EXPECT_EQ(error_of(kMinimal + "output: {window_period: 0.4}\n"),
+            "test.yaml:7:10: output.window_period: needs output.window (the window it repeats)");
+  EXPECT_EQ(error_of(kMinimal + "output: {window: [0.25, 0.5], window_period: 0.25}\n"),
+            "test.yaml:7:31: output.window_period: must be longer than the window it repeats (0.25 s), got 0.25: "
+            "repeats would overlap");
+  EXPECT_EQ(error_of(kMinimal + "output: {window: [0.25, 0.5], window_period: -1}\n"),
+            "test.yaml:7:31: output.window_period: must be > 0, got -1");
   EXPECT_EQ(error_of(kMinimal + "coupling: {every: 0}\n"),
             "test.yaml:7:12: coupling.every: must be an integer >= 1, got 0");
 }

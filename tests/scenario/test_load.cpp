@@ -67,6 +67,7 @@ TEST(ScenarioLoad, EveryFieldOfAFullScenario) {
   ASSERT_TRUE(s.output.window.has_value());
   EXPECT_EQ(s.output.window->start, 0.4);
   EXPECT_EQ(s.output.window->end, 0.402);
+  EXPECT_EQ(s.output.window->period, 0.4);
   EXPECT_FALSE(s.output.xdmf);
 
   ASSERT_TRUE(s.fluid.has_value());

@@ -111,7 +111,7 @@ Output read_output(const Value* value, const ReadContext& context) {
   Output output;
   output.file = context.default_output_file;
   if (value == nullptr) return output;
-  static constexpr std::string_view kKeys[] = {"file", "interval", "window", "xdmf"};
+  static constexpr std::string_view kKeys[] = {"file", "interval", "window", "window_period", "xdmf"};
   const Map map = value->map(kKeys);
   if (const auto file = map.find("file")) output.file = file->string();
   if (const auto interval = map.find("interval")) output.interval = read_positive(*interval);
@@ -122,6 +122,16 @@ Output read_output(const Value* value, const ReadContext& context) {
                    format_number(bounds[1]) + "]");
     }
     output.window = TimeWindow{bounds[0], bounds[1]};
+  }
+  if (const auto period = map.find("window_period")) {
+    if (!output.window) period->fail("needs output.window (the window it repeats)");
+    const double p = read_positive(*period);
+    const double length = output.window->end - output.window->start;
+    if (!(p > length)) {
+      period->fail("must be longer than the window it repeats (" + format_number(length) + " s), got " +
+                   format_number(p) + ": repeats would overlap");
+    }
+    output.window->period = p;
   }
   if (const auto xdmf = map.find("xdmf")) output.xdmf = xdmf->boolean();
   return output;

@@ -173,6 +173,7 @@ std::string to_yaml(const Scenario& scenario) {
   write_number(out, "interval", output.interval);
   if (output.window) {
     write_vector(out, "window", Eigen::Vector2d(output.window->start, output.window->end));
+    if (output.window->period > 0.0) write_number(out, "window_period", output.window->period);
   }
   out << YAML::Key << "xdmf" << YAML::Value << output.xdmf;
   out << YAML::EndMap;

@@ -30,10 +30,12 @@ class Recorder {
   std::vector<Eigen::Vector2d> position_, velocity_;
 };
 
-/// When rows and frames are written: at t = 0, then every `interval`, and at every step inside `window`.
+/// When rows and frames are written: at t = 0, then every `interval`, and at every step inside `window` (and its
+/// repeats every `window_period` s, when > 0: output::in_output_window).
 struct OutputSchedule {
   double interval = 1e-3;                         ///< s
   std::optional<std::pair<double, double>> window;  ///< [start, end], s
+  double window_period = 0.0;                     ///< s; 0: the window once
 };
 
 /// Where the output schedule stands between two steps: the next output time (accumulated by repeated

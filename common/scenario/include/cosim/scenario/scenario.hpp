@@ -133,10 +133,12 @@ struct FromFile {
 /// Exactly one of particles.generate, particles.from, particles.list.
 using Particles = std::variant<Generate, FromFile, ParticleList>;
 
-/// output.window: every step in [start, end] is written (for resolving one tap in time).
+/// output.window: every step in [start, end] is written (for resolving one tap in time); with
+/// output.window_period > 0 also every step in each repeat [start + k·period, end + k·period] (every tap).
 struct TimeWindow {
-  double start = 0.0;  ///< s (>= 0)
-  double end = 0.0;    ///< s (> start)
+  double start = 0.0;   ///< s (>= 0)
+  double end = 0.0;     ///< s (> start)
+  double period = 0.0;  ///< s between repeats: 0 (once) or > end − start
   bool operator==(const TimeWindow&) const = default;
 };
 
