@@ -85,9 +85,9 @@ def com_fall(path: Path) -> float:
     return float(1.0 - y[-1] / y[0])
 
 
-def packing_geometry():
-    """φ, ε, S_v (1/m) and the centre-of-mass height of the settled packing (its last frame)."""
-    with h5py.File(PACKING, "r") as f:
+def packing_geometry(packing: Path = PACKING):
+    """φ, ε, S_v (1/m) and the centre-of-mass height of a settled packing in the 0.03 m box (its last frame)."""
+    with h5py.File(packing, "r") as f:
         k = int(f["/frames"].attrs["count"]) - 1
         pos, ang = f["/frames/position"][k], f["/frames/angle"][k]
         vertices, offsets, mass = f["/particles/vertices"][()], f["/particles/offsets"][()], f["/particles/mass"][()]
