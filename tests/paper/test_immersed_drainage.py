@@ -106,28 +106,34 @@ def packing_geometry(packing: Path = PACKING):
     return phi, eps, surface, com
 
 
+def run_all(prefix: str, runs: dict) -> dict:
+    """Runs every scenario of `runs` (name -> (executable, scenario text)) at once in a fresh scratch folder and
+    returns name -> run file; a run that fails is an error with its stderr."""
+    scratch = Path(os.environ.get("COSIM_SCRATCH", tempfile.gettempdir()))
+    scratch.mkdir(parents=True, exist_ok=True)
+    d = Path(tempfile.mkdtemp(prefix=prefix, dir=scratch))
+    jobs = {}
+    for name, (exe, text) in runs.items():
+        scenario, out = d / f"{name}.yaml", d / f"{name}.h5"
+        scenario.write_text(text)
+        jobs[name] = (out, subprocess.Popen([exe, "run", str(scenario), "--out", str(out), "--force",
+                                             "--log-level", "warn"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE))
+    for name, (out, proc) in jobs.items():
+        _, err = proc.communicate(timeout=300 * float(os.environ.get("COSIM_TIMEOUT_SCALE", "1")))
+        if proc.returncode != 0:
+            raise RuntimeError(f"{name} run failed ({proc.returncode}): {err.decode()}")
+    return {name: out for name, (out, _) in jobs.items()}
+
+
 class ImmersedDrainage(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         dem, coupler = executable("COSIM_DEM"), executable("COSIM_COUPLER")
-        scratch = Path(os.environ.get("COSIM_SCRATCH", tempfile.gettempdir()))
-        scratch.mkdir(parents=True, exist_ok=True)
-        d = Path(tempfile.mkdtemp(prefix="drainage-", dir=scratch))
-        jobs = {}
-        for name, rho, wet in (("control", RHO0, False), ("dry", RHO_DRY, False), ("immersed", RHO_IMMERSED, True)):
-            scenario = d / f"{name}.yaml"
-            scenario.write_text(BASE.replace("DENSITY", repr(rho)) + (FLUID if wet else ""))
-            out = d / f"{name}.h5"
-            exe = coupler if wet else dem
-            jobs[name] = (out, subprocess.Popen([exe, "run", str(scenario), "--out", str(out), "--force",
-                                                 "--log-level", "warn"],
-                                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE))
-        cls.fall = {}
-        for name, (out, proc) in jobs.items():
-            _, err = proc.communicate(timeout=300 * float(os.environ.get("COSIM_TIMEOUT_SCALE", "1")))
-            if proc.returncode != 0:
-                raise RuntimeError(f"{name} run failed ({proc.returncode}): {err.decode()}")
-            cls.fall[name] = com_fall(out)
+        files = run_all("drainage-", {name: (coupler if wet else dem, BASE.replace("DENSITY", repr(rho))
+                                             + (FLUID if wet else ""))
+                                      for name, rho, wet in (("control", RHO0, False), ("dry", RHO_DRY, False),
+                                                             ("immersed", RHO_IMMERSED, True))})
+        cls.fall = {name: com_fall(out) for name, out in files.items()}
         phi, eps, surface, com = packing_geometry()
         permeability = eps ** 3 / (KOZENY * surface ** 2)                 # m², Kozeny–Carman
         unbalanced = phi * (RHO_DRY - RHO0) * G                           # N/m³, f0

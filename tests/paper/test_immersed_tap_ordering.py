@@ -32,10 +32,7 @@ premise fails and so does the test), and then asserts the orderings:
 These hold with margins of 5–33× in the hand runs (docs/reproduction.md, "CI versions"). `fluid.mesh_size` 4 mm as
 in test_immersed_drainage.py (the pore throats are meshed at their own size either way).
 """
-import os
-import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
@@ -43,7 +40,7 @@ import h5py
 import numpy as np
 
 from test_immersed_drainage import (CORE_RATIO, KOZENY, PACKING, RHO0, RHO_FLUID, VISCOSITY, WIDTH, executable,
-                                    packing_geometry)
+                                    packing_geometry, run_all)
 
 RHO_IMMERSED = RHO0 + CORE_RATIO ** 2 * RHO_FLUID      # 5518.4 kg/m³: the dry run's contact load
 NARROW = PACKING.parent / "narrow.h5"
@@ -79,26 +76,14 @@ class ImmersedTapOrdering(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         dem, coupler = executable("COSIM_DEM"), executable("COSIM_COUPLER")
-        scratch = Path(os.environ.get("COSIM_SCRATCH", tempfile.gettempdir()))
-        scratch.mkdir(parents=True, exist_ok=True)
-        d = Path(tempfile.mkdtemp(prefix="tap-ordering-", dir=scratch))
-        jobs = {}
+        runs = {}
         for case, (packing, walls, height) in CASES.items():
             for kind, rho, exe in (("dry", RHO0, dem), ("immersed", RHO_IMMERSED, coupler)):
-                name = f"{kind}-{case}"
-                scenario = d / f"{name}.yaml"
-                scenario.write_text(SCENARIO.replace("DENSITY", repr(rho)).replace("WALLS", walls)
-                                    .replace("HEIGHT", repr(height)).replace("FROM", str(packing))
-                                    + (FLUID if kind == "immersed" else ""))
-                out = d / f"{name}.h5"
-                jobs[name] = (out, subprocess.Popen([exe, "run", str(scenario), "--out", str(out), "--force",
-                                                     "--log-level", "warn"],
-                                                    stdout=subprocess.DEVNULL, stderr=subprocess.PIPE))
+                runs[f"{kind}-{case}"] = (exe, SCENARIO.replace("DENSITY", repr(rho)).replace("WALLS", walls)
+                                          .replace("HEIGHT", repr(height)).replace("FROM", str(packing))
+                                          + (FLUID if kind == "immersed" else ""))
         cls.runs = {}
-        for name, (out, proc) in jobs.items():
-            _, err = proc.communicate(timeout=300 * float(os.environ.get("COSIM_TIMEOUT_SCALE", "1")))
-            if proc.returncode != 0:
-                raise RuntimeError(f"{name} run failed ({proc.returncode}): {err.decode()}")
+        for name, out in run_all("tap-ordering-", runs).items():
             t, change, drift = com_history(out)
             after = t >= PULSE - 1e-9
             cls.runs[name] = {"excursion": float(np.abs(change[after]).max()), "final": float(change[-1]),
