@@ -11,4 +11,6 @@ gravity:   [0.0, -9.81]
 material:  {density: 5000, young: 1.0e6, damping: 1.5, friction: 0.3, tangential_ratio: 0.285714}
 tapping:   {walls: bottom, amplitude: 0.78, duration: 1.0e-3, period: 0.4, shape: half-sine, start: 0.01}
 particles: {from: ../prepared/wide.h5}
+# Every step of the first pulse's 42 ms is written (output.window); to resolve every pulse add
+#   --set output.window_period=0.4   (≈ 40 MB per repeat)
 output:    {file: wide-bottom-dry.h5, interval: 1.0e-3, window: [0.008, 0.05], xdmf: false}

@@ -17,6 +17,8 @@ gravity:   [0.0, -9.81]
 material:  {density: 6000, young: 1.0e6, damping: 1.5, friction: 0.3, tangential_ratio: 0.285714}
 tapping:   {walls: bottom, amplitude: 0.78, duration: 1.0e-3, period: 0.4, shape: half-sine, start: 0.01}
 particles: {from: ../prepared/wide.h5}
+# Every step of the first pulse's 42 ms is written (output.window); to resolve every pulse add
+#   --set output.window_period=0.4   (≈ 1.3 GB per repeat with the pore fields; [0.008, 0.03] halves it)
 output:    {file: wide-bottom-immersed.h5, interval: 1.5e-3, window: [0.008, 0.05], xdmf: false}
 fluid:     {density: 1000, viscosity: 1.0, core_ratio: 0.72, mesh_size: 2.0e-3, top: open, scheme: semi-implicit}
 # scheme semi-implicit (convection linearized about the last velocity, one linear solve a step): at Re < 1 in the
