@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <thread>
 #include <unistd.h>
 
 namespace cosim::wire {
@@ -164,18 +165,39 @@ TEST(SecurityCurve, PlainClientAndCurveServerDoNotTalk) {
   EXPECT_THROW(solver.receive(), PeerTimeout);
 }
 
-TEST(SecurityCurve, CurveClientAndPlainServerDoNotTalk) {
-  const Keys keys;
-  auto solver = Channel::bind("tcp://127.0.0.1:*", "coupler", quick(1s));
-  auto coupler = Channel::connect(loopback(solver), "dem", keys.client_options(10s, keys.client, keys.server.public_key));
-  coupler.send(Shutdown{"curve"});
+/// A CURVE client's first exchange with a plain server: an AuthenticationFailed naming the likely cause, from the
+/// send or the receive (whichever runs after the handshake failed), well before the 10 s timeouts.
+void expect_plain_server_refused(Channel& coupler) {
+  const auto t0 = std::chrono::steady_clock::now();
   try {
+    coupler.send(Shutdown{"curve"});
     coupler.receive();
     FAIL() << "a CURVE client accepted a plain server";
   } catch (const AuthenticationFailed& e) {
     EXPECT_NE(std::string(e.what()).find("or it does not use CURVE"), std::string::npos) << e.what();
   }
+  EXPECT_LT(seconds_since(t0), 5.0);
+}
+
+TEST(SecurityCurve, CurveClientAndPlainServerDoNotTalk) {
+  const Keys keys;
+  auto solver = Channel::bind("tcp://127.0.0.1:*", "coupler", quick(1s));
+  auto coupler = Channel::connect(loopback(solver), "dem", keys.client_options(10s, keys.client, keys.server.public_key));
+  expect_plain_server_refused(coupler);
   EXPECT_THROW(solver.receive(), PeerTimeout);
+}
+
+TEST(SecurityCurve, AHandshakeThatFailedBeforeTheFirstSendIsAnAuthenticationErrorNotATimeout) {
+  // Which side sees the mechanism mismatch first is a race. When the plain server closes first the client
+  // reconnects and its pipe survives; when the client reads the server's greeting first it is a protocol error,
+  // after which ZeroMQ ends that session for good and a send has no peer. Either way a send after the failure must
+  // be the authentication error, not a 10 s PeerTimeout (seen once in CI, under ASan at load 6). On an idle
+  // machine the server usually wins, so this mostly exercises the first branch.
+  const Keys keys;
+  auto solver = Channel::bind("tcp://127.0.0.1:*", "coupler", quick(1s));
+  auto coupler = Channel::connect(loopback(solver), "dem", keys.client_options(10s, keys.client, keys.server.public_key));
+  std::this_thread::sleep_for(1s);  // the loopback handshake fails within milliseconds
+  expect_plain_server_refused(coupler);
 }
 
 TEST(SecurityCurve, InvalidKeysInTheOptionsAreRefusedBeforeBinding) {

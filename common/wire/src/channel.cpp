@@ -160,6 +160,25 @@ Channel Channel::connect(const std::string& endpoint, std::string peer, ChannelO
 
 void Channel::send(const Message& message) {
   const std::string bytes = encode(message);
+  const auto timed_out = [&] {
+    return PeerTimeout("wire: '" + impl_->peer + "' at " + impl_->endpoint + " did not take " +
+                       std::string(message_name(message)) + " within " + ms(impl_->options.send_timeout));
+  };
+  if (impl_->monitor) {
+    // The connecting side. A handshake that failed on this side as a protocol error (e.g. the server's greeting names
+    // another mechanism) ends the session for good, with no reconnect, so no peer would ever take the message: wait
+    // until the socket can take it or the monitor reports the failure, whichever comes first.
+    const auto deadline = std::chrono::steady_clock::now() + impl_->options.send_timeout;
+    zmq::pollitem_t items[2] = {{impl_->socket.handle(), 0, ZMQ_POLLOUT, 0}, {impl_->monitor.handle(), 0, ZMQ_POLLIN, 0}};
+    for (;;) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now >= deadline) throw timed_out();
+      if (zmq::poll(items, 2, std::chrono::ceil<std::chrono::milliseconds>(deadline - now)) > 0) {
+        if (items[1].revents & ZMQ_POLLIN) impl_->handshake_failed();
+        if (items[0].revents & ZMQ_POLLOUT) break;
+      }
+    }
+  }
   zmq::send_result_t sent;
   try {
     sent = impl_->socket.send(zmq::buffer(bytes), zmq::send_flags::none);
@@ -167,9 +186,7 @@ void Channel::send(const Message& message) {
     throw WireError("wire: sending " + std::string(message_name(message)) + " to '" + impl_->peer + "' at " +
                     impl_->endpoint + " failed: " + e.what());
   }
-  if (!sent)
-    throw PeerTimeout("wire: '" + impl_->peer + "' at " + impl_->endpoint + " did not take " +
-                      std::string(message_name(message)) + " within " + ms(impl_->options.send_timeout));
+  if (!sent) throw timed_out();
 }
 
 Message Channel::receive() {
