@@ -252,6 +252,7 @@ void CoupledRun::resume(const std::filesystem::path& checkpoint, const CoupledRu
   walls_ = s.walls;
   fluid_loads_ = s.fluid_loads;
   schedule_.restore(s.schedule_previous, s.schedule_latest);
+  observer_.on_setup(dem_setup_);
 }
 
 }  // namespace cosim::coupler

@@ -44,6 +44,7 @@ CoupledRun::CoupledRun(const scenario::Scenario& scenario, SolverLink& dem, Solv
 
 void CoupledRun::start() {
   set_up();
+  observer_.on_setup(dem_setup_);
   if (fluid_) solve_fluid();
   report_state();
 }
@@ -62,7 +63,6 @@ void CoupledRun::set_up() {
   walls_ = dem_setup_.walls;
   time_ = dem_setup_.start_time;
   policy_.emplace(scenario_, dem_setup_.dt);
-  observer_.on_setup(dem_setup_);
   load_scale_.clear();
   for (const auto& p : dem_setup_.particles) {
     double r = 0.0;

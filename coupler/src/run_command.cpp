@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -56,6 +57,29 @@ class PrivateSocketFolder {
 
  private:
   std::filesystem::path path_;
+};
+
+/// The run's recorder, made by `open` (which creates the run file) when the coupled run reports the DEM's Setup:
+/// only once every solver has accepted its Setup (RunObserver::on_setup), so a run a solver refuses creates no run
+/// file and leaves an existing one (--force) as it was.
+class RecorderOnceSetUp final : public RunObserver {
+ public:
+  explicit RecorderOnceSetUp(std::function<RunRecorder&()> open) : open_(std::move(open)) {}
+  void on_setup(const wire::Setup& dem_setup) override {
+    recorder_ = &open_();
+    recorder_->on_setup(dem_setup);
+  }
+  /// @pre on_setup was called (CoupledRun reports states only after it).
+  bool frame_due(std::uint64_t step, double time, bool last) const override {
+    return recorder_->frame_due(step, time, last);
+  }
+  void on_state(const StepState& state, const wire::FluidFrame* fluid_frame) override {
+    recorder_->on_state(state, fluid_frame);
+  }
+
+ private:
+  std::function<RunRecorder&()> open_;
+  RunRecorder* recorder_ = nullptr;
 };
 
 /// Where the coupler connects for a solver that binds `bound`: a tcp wildcard host is reached on loopback;
@@ -238,24 +262,28 @@ int run(const RunCommand& command) {
   const bool wet = scenario.fluid.has_value();
   const auto output_path = command.output.value_or(scenario.output.file);
 
-  std::optional<output::RunFile> file;
+  output::RunFileOptions file_options;
+  file_options.overwrite = command.force ? output::OverwritePolicy::kOverwrite : output::OverwritePolicy::kRefuse;
+  file_options.xdmf = scenario.output.xdmf;
   try {
-    output::RunFileOptions options;
-    options.overwrite = command.force ? output::OverwritePolicy::kOverwrite : output::OverwritePolicy::kRefuse;
-    options.xdmf = scenario.output.xdmf;
-    output::check_run_paths(output::program_run_paths(output_path, command.output.has_value(), options.xdmf,
+    output::check_run_paths(output::program_run_paths(output_path, command.output.has_value(), file_options.xdmf,
                                                       command.checkpoint, command.restart, scenario::files_read(scenario)),
-                            options.overwrite);
-    file.emplace(output::RunFile::create(output_path, "coupler", scenario.resolved_yaml, options));
+                            file_options.overwrite);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
   }
 
+  std::optional<output::RunFile> file;
+  std::optional<RunRecorder> recorder;
+  // The run file is created (or, with --force, replaced) only once every solver has accepted its Setup.
+  RecorderOnceSetUp observer([&]() -> RunRecorder& {
+    file.emplace(output::RunFile::create(output_path, "coupler", scenario.resolved_yaml, file_options));
+    return recorder.emplace(*file, scenario, wet, wet && scenario.coupling.fluid_solver == scenario::FluidSolver::fem);
+  });
   std::optional<PrivateSocketFolder> sockets;  // before the solvers: removed after they have ended
   std::unique_ptr<SolverLink> dem, fluid;
   std::optional<CoupledRun> run;
-  std::optional<RunRecorder> recorder;
   int exit_code = kExitOk;
   try {
     const auto& c = scenario.coupling;
@@ -265,10 +293,7 @@ int run(const RunCommand& command) {
     if (wet)
       fluid = open_solver("fluid", command.fluid_endpoint, c.fluid_endpoint, c.fluid_executable,
                           default_fluid_program(scenario), c, curve_keys, *sockets, &stop);
-    // The recorder needs to know whether fluid frames carry fields: only known after the handshake, which
-    // CoupledRun::start does; the FEM fluid provides them, the drag law does not.
-    recorder.emplace(*file, scenario, wet, wet && c.fluid_solver == scenario::FluidSolver::fem);
-    run.emplace(scenario, *dem, fluid.get(), *recorder);
+    run.emplace(scenario, *dem, fluid.get(), observer);
     if (restart) {
       run->resume(*command.restart, restart->run);
       recorder->resume(restart->output);
@@ -280,7 +305,7 @@ int run(const RunCommand& command) {
     run->shut_down();
   } catch (const StopRequested& e) {
     exit_code = output::exit_code_for_signal(e.signal_number());  // 130 for SIGINT, 143 for SIGTERM
-    if (run && e.between_steps()) {
+    if (run && recorder && e.between_steps()) {
       if (!stop_between_steps(*run, *recorder, command, scenario, e)) exit_code = kExitSolverFailed;
     } else {
       spdlog::warn("{} at {}, waiting for a solver that did not answer within {:.3g} s: ending the solvers; the "
@@ -297,7 +322,7 @@ int run(const RunCommand& command) {
     if (fluid) fluid->kill();
   }
   try {
-    file->close();
+    if (file) file->close();
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     if (exit_code == kExitOk) exit_code = kExitOutputFailed;

@@ -22,7 +22,9 @@ struct StepState {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  /// The DEM's Setup (full outlines), before the first step.
+  /// The DEM's Setup (full outlines), before the first step, once every solver has accepted its Setup (and, on
+  /// a restart, restored its part of the checkpoint): an observer that writes a file creates it here, so a run a
+  /// solver refuses leaves none.
   virtual void on_setup(const wire::Setup& dem_setup) = 0;
   /// Whether a frame will be written for the state at `step`, `time` (then the loop fetches fluid fields).
   virtual bool frame_due(std::uint64_t step, double time, bool last) const = 0;
