@@ -8,6 +8,7 @@ add_library(cosim_wire STATIC
   src/codec.cpp
   src/channel.cpp
   src/solver_server.cpp
+  src/socket_folder.cpp
   src/curve.cpp
   src/zap_handler.cpp
   "${COSIM_PROTO_DIR}/cosim.proto")

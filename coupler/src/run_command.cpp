@@ -14,13 +14,13 @@
 #include "cosim/scenario/files_read.hpp"
 #include "cosim/scenario/loader.hpp"
 #include "cosim/wire/curve.hpp"
+#include "cosim/wire/socket_folder.hpp"
 
 #include <spdlog/spdlog.h>
 
-#include <cerrno>
 #include <chrono>
 #include <cstdlib>
-#include <cstring>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -32,32 +32,6 @@ namespace cosim::coupler {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// The folder of a run's private ipc sockets, <tmp>/cosim-<pid>-XXXXXX (mkdtemp: mode 0700, so no other user can
-/// connect to the solvers), removed with every socket in it when the run ends, however it ends short of SIGKILL:
-/// libzmq 4.3 does not remove an ipc socket file, and a solver killed by a signal cannot.
-class PrivateSocketFolder {
- public:
-  PrivateSocketFolder() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / ("cosim-" + std::to_string(::getpid()) + "-XXXXXX")).string();
-    if (::mkdtemp(pattern.data()) == nullptr)
-      throw std::runtime_error("cannot make a folder for the solvers' sockets, " + pattern + ": " + std::strerror(errno));
-    path_ = pattern;
-  }
-  ~PrivateSocketFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  PrivateSocketFolder(const PrivateSocketFolder&) = delete;
-  PrivateSocketFolder& operator=(const PrivateSocketFolder&) = delete;
-
-  /// A private ipc endpoint for a spawned solver: ipc://<folder>/<role>.
-  std::string endpoint(const std::string& role) const { return "ipc://" + (path_ / role).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// The run's recorder, made by `open` (which creates the run file) when the coupled run reports the DEM's Setup:
 /// only once every solver has accepted its Setup (RunObserver::on_setup), so a run a solver refuses creates no run
@@ -135,7 +109,7 @@ std::unique_ptr<SolverLink> open_solver(const std::string& role, const std::opti
                                         const std::optional<scenario::Endpoint>& scenario_endpoint,
                                         const std::optional<std::string>& executable, const std::string& default_name,
                                         const scenario::Coupling& coupling, const std::optional<CurveKeys>& keys,
-                                        const PrivateSocketFolder& sockets, StopSignals* stop) {
+                                        const wire::PrivateSocketFolder& sockets, StopSignals* stop) {
   const auto timeout = std::chrono::milliseconds(static_cast<long>(coupling.timeout * 1000.0));
   if (external_endpoint) {
     spdlog::info("{}: connecting to the solver serving at {}{}", role, *external_endpoint, keys ? " (CURVE)" : "");
@@ -281,7 +255,7 @@ int run(const RunCommand& command) {
     file.emplace(output::RunFile::create(output_path, "coupler", scenario.resolved_yaml, file_options));
     return recorder.emplace(*file, scenario, wet, wet && scenario.coupling.fluid_solver == scenario::FluidSolver::fem);
   });
-  std::optional<PrivateSocketFolder> sockets;  // before the solvers: removed after they have ended
+  std::optional<wire::PrivateSocketFolder> sockets;  // before the solvers: removed after they have ended
   std::unique_ptr<SolverLink> dem, fluid;
   std::optional<CoupledRun> run;
   int exit_code = kExitOk;

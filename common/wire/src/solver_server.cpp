@@ -2,6 +2,7 @@
 #include "cosim/wire/solver_server.hpp"
 
 #include "cosim/wire/channel.hpp"
+#include "cosim/wire/socket_folder.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -67,9 +68,11 @@ std::function<void()> parent_watch(pid_t parent) {
 
 /// The socket file of a bound ipc:// endpoint, removed when the solver stops (libzmq 4.3 leaves it): only while
 /// it is still the file this solver's bind made (same device and inode), never one another process bound since.
+/// Then its folder too, when it is the private socket folder of the coupler `parent_pid` and now empty
+/// (socket_folder.hpp): so a coupler killed by SIGKILL leaves no folder once its solvers have stopped.
 class IpcSocketFile {
  public:
-  explicit IpcSocketFile(const std::string& endpoint) {
+  IpcSocketFile(const std::string& endpoint, long parent_pid) : parent_pid_(parent_pid) {
     constexpr std::string_view kScheme = "ipc://";
     if (endpoint.rfind(kScheme, 0) != 0 || endpoint.size() == kScheme.size() || endpoint[kScheme.size()] == '@')
       return;  // not ipc, or Linux's abstract namespace (no file)
@@ -81,13 +84,15 @@ class IpcSocketFile {
   }
   ~IpcSocketFile() {
     struct stat status {};
-    if (!path_.empty() && ::lstat(path_.c_str(), &status) == 0 && status.st_dev == device_ && status.st_ino == inode_)
-      ::unlink(path_.c_str());
+    if (!path_.empty() && ::lstat(path_.c_str(), &status) == 0 && status.st_dev == device_ && status.st_ino == inode_ &&
+        ::unlink(path_.c_str()) == 0)
+      remove_private_socket_folder_if_empty(std::filesystem::path(path_).parent_path(), parent_pid_);
   }
   IpcSocketFile(const IpcSocketFile&) = delete;
   IpcSocketFile& operator=(const IpcSocketFile&) = delete;
 
  private:
+  long parent_pid_;
   std::string path_;
   dev_t device_ = 0;
   ino_t inode_ = 0;
@@ -168,7 +173,7 @@ int serve(const std::string& endpoint, SolverBackend& backend, const ServeOption
   std::optional<Channel> channel;
   try {
     channel.emplace(Channel::bind(endpoint, "coupler", std::move(channel_options)));
-    socket_file.emplace(channel->endpoint());
+    socket_file.emplace(channel->endpoint(), options.parent_pid);
     // A port left to the system (tcp://host:*) is only known now: say which, for whoever connects.
     if (channel->endpoint() != endpoint) std::fprintf(stderr, "serve: bound %s\n", channel->endpoint().c_str());
   } catch (const InsecureEndpoint& e) {
