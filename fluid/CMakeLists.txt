@@ -20,6 +20,7 @@ add_library(cosim_fluid
   src/surface_forces.cpp
   src/field_evaluation.cpp
   src/error_norms.cpp
+  src/flow_energy.cpp
   src/project_divergence_free.cpp
   src/benchmarks/benchmark_registry.cpp
   src/benchmarks/channel_benchmarks.cpp

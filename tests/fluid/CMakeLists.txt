@@ -8,7 +8,7 @@ target_include_directories(fluid_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/fluid
 
 cosim_add_test(NAME fluid_verification_tests
   SOURCES test_exact_flows.cpp test_kovasznay.cpp test_cavity.cpp test_time_order.cpp test_couette_torque.cpp
-          test_divergence_free_projection.cpp test_momentum_balance.cpp
+          test_divergence_free_projection.cpp test_momentum_balance.cpp test_flow_energy.cpp
   LIBS cosim::fluid cosim::options
   LABELS verification TIMEOUT 300)
 target_include_directories(fluid_verification_tests PRIVATE "${PROJECT_SOURCE_DIR}/fluid/src")
