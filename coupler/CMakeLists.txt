@@ -3,6 +3,7 @@
 add_library(cosim_coupler
   src/coupled_checkpoint.cpp
   src/coupled_run.cpp
+  src/fluid_energy_ledger.cpp
   src/fluid_load_schedule.cpp
   src/fluid_step_policy.cpp
   src/interface_relaxation.cpp

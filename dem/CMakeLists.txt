@@ -22,4 +22,4 @@ target_link_libraries(cosim_dem
 # The executable: main.cpp is a CLI11 dispatcher; the run/prepare logic is in the library (commands.hpp).
 # serve.* (owned by the coupler) adds the `serve` subcommand that speaks cosim.proto.
 add_executable(dem app/main.cpp app/serve.cpp)
-target_link_libraries(dem PRIVATE cosim::dem cosim::wire cosim::version CLI11::CLI11 cosim::options)
+target_link_libraries(dem PRIVATE cosim::dem cosim::wire cosim::version CLI11::CLI11 spdlog::spdlog cosim::options)

@@ -60,6 +60,14 @@ wire::StepReply DragLawFluid::step(const wire::StepRequest& request) {
   reply.step = request.step;
   reply.time = request.time + request.dt;
   reply.loads = drag_law_loads(request.states, drag_coefficient_, core_areas_, fluid_density_, gravity_);
+  // The energy integrals of this fluid (it has no kinetic energy of its own): the drag dissipates c·|v|², and
+  // the fluid displaced by a moving core exchanges with it the buoyancy's power.
+  wire::FluidEnergy energy;
+  for (std::size_t i = 0; i < request.states.size(); ++i) {
+    energy.dissipation_rate += drag_coefficient_ * request.states[i].velocity.squaredNorm();
+    energy.gravity_power += reply.loads[i].pressure.force.dot(request.states[i].velocity);
+  }
+  reply.fluid_energy = energy;
   reply.seconds.compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   time_ = reply.time;
   return reply;

@@ -16,6 +16,8 @@ constexpr std::string_view kProgram = "coupler run";
 constexpr std::string_view kGroup = "/coupler";
 
 std::string at(std::string_view name) { return std::string(kGroup) + "/" + std::string(name); }
+/// The values of the datasets dem_energy (wire::DemEnergy's order) and fluid_energy (FluidEnergyLedger's).
+constexpr std::size_t kDemEnergyValues = 12, kFluidEnergyValues = 6;
 
 // Per particle: x, y, angle, vx, vy, omega (m, rad, m/s, rad/s).
 std::vector<double> flat_states(const std::vector<wire::ParticleState>& states) {
@@ -103,6 +105,21 @@ void write_coupler_group(output::H5File& file, const CoupledRunState& s, const R
   if (!reactions.empty()) file.write_dataset(at("fluid_reactions"), reactions, {reactions.size() / 3, 3});
   write_sample(file, "schedule_previous", s.schedule_previous);
   write_sample(file, "schedule_latest", s.schedule_latest);
+  if (s.dem_energy) {
+    const wire::DemEnergy& e = *s.dem_energy;
+    file.write_dataset(at("dem_energy"),
+                       std::vector<double>{e.kinetic_translational, e.kinetic_rotational, e.potential, e.elastic,
+                                           e.tangential_spring, e.normal_damping, e.tangential_damping, e.sliding,
+                                           e.wall_work, e.external_work, e.contact_model_work, e.residual},
+                       {kDemEnergyValues});
+  }
+  if (s.fluid_energy) {
+    const FluidEnergyLedger& f = *s.fluid_energy;
+    file.write_dataset(at("fluid_energy"),
+                       std::vector<double>{f.kinetic, f.dissipation, f.gravity_work, f.time,
+                                           f.dissipation_rate, f.gravity_power},
+                       {kFluidEnergyValues});
+  }
   file.write_string_dataset("/scenario", scenario_yaml);
 }
 
@@ -188,6 +205,15 @@ CouplerCheckpoint read_coupler_checkpoint_in_process(const std::filesystem::path
   }
   s.schedule_previous = read_sample(file, "schedule_previous");
   s.schedule_latest = read_sample(file, "schedule_latest");
+  // The energy terms; a checkpoint written without them continues with none (the columns then restart at 0).
+  if (file.exists(r.path("dem_energy"))) {
+    const std::vector<double> e = r.doubles("dem_energy", {kDemEnergyValues});
+    s.dem_energy = wire::DemEnergy{e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], e[8], e[9], e[10], e[11]};
+  }
+  if (file.exists(r.path("fluid_energy"))) {
+    const std::vector<double> f = r.doubles("fluid_energy", {kFluidEnergyValues});
+    s.fluid_energy = FluidEnergyLedger{f[0], f[1], f[2], f[3], f[4], f[5]};
+  }
   c.scenario_yaml = file.read_string_dataset("/scenario");
   return c;
 }
@@ -219,6 +245,8 @@ CoupledRunState CoupledRun::state() const {
   s.fluid_loads = fluid_loads_;
   s.schedule_previous = schedule_.previous();
   s.schedule_latest = schedule_.latest();
+  s.dem_energy = dem_energy_;
+  s.fluid_energy = fluid_energy_;
   return s;
 }
 
@@ -252,6 +280,8 @@ void CoupledRun::resume(const std::filesystem::path& checkpoint, const CoupledRu
   walls_ = s.walls;
   fluid_loads_ = s.fluid_loads;
   schedule_.restore(s.schedule_previous, s.schedule_latest);
+  dem_energy_ = s.dem_energy;
+  fluid_energy_ = s.fluid_energy;
   observer_.on_setup(dem_setup_);
 }
 

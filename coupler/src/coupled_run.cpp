@@ -61,6 +61,7 @@ void CoupledRun::set_up() {
     throw SolverFailed("the dem solver sent particle cores in its Setup, expected full outlines");
   states_ = dem_setup_.initial;
   walls_ = dem_setup_.walls;
+  dem_energy_ = dem_setup_.energy;
   time_ = dem_setup_.start_time;
   policy_.emplace(scenario_, dem_setup_.dt);
   load_scale_.clear();
@@ -83,6 +84,10 @@ void CoupledRun::set_up() {
     const auto t0 = Clock::now();
     fluid_->request<wire::Ready>(cores_of(dem_setup_, core_ratio));
     seconds_.mesh += seconds_since(t0);
+    // The fluid starts at rest: no kinetic energy, no dissipation, no power of gravity at the start time (a restart
+    // replaces this ledger with its checkpoint's).
+    fluid_energy_ = FluidEnergyLedger{};
+    fluid_energy_->time = time_;
   }
 }
 
@@ -147,6 +152,7 @@ wire::StepReply CoupledRun::fluid_step(bool repeat, double dt_fluid) {
 
 void CoupledRun::accept_fluid(wire::StepReply reply) {
   remeshes_ += reply.remeshes;  // of the accepted (last) iteration only: a repeat restores the mesh before it
+  if (reply.fluid_energy) fluid_energy_ = after_fluid_solve(fluid_energy_, time_, *reply.fluid_energy);
   fluid_loads_ = std::move(reply.loads);
   schedule_.push({time_, totals(fluid_loads_)});
   ++fluid_step_;
@@ -171,6 +177,7 @@ void CoupledRun::dem_steps(std::uint32_t substeps, std::vector<wire::Load> loads
   seconds_.messaging += std::max(0.0, round_trip - reply.seconds.compute);
   states_ = std::move(reply.states);
   walls_ = std::move(reply.walls);
+  dem_energy_ = reply.dem_energy;
   time_ = reply.time;
   step_ += substeps;
 }
@@ -302,7 +309,14 @@ void CoupledRun::check_dem_reply(const wire::StepReply& reply, double expected_t
 void CoupledRun::report_last_state() { report_state(true); }
 
 void CoupledRun::report_state(bool last) {
-  StepState state{step_, time_, &states_, &walls_, fluid_ ? &fluid_loads_ : nullptr, last || finished()};
+  StepState state{step_,
+                  time_,
+                  &states_,
+                  &walls_,
+                  fluid_ ? &fluid_loads_ : nullptr,
+                  last || finished(),
+                  dem_energy_ ? &*dem_energy_ : nullptr,
+                  fluid_energy_ ? &*fluid_energy_ : nullptr};
   std::optional<wire::FluidFrame> frame;
   if (fluid_ && fluid_->handshake().capabilities.provides_fluid_fields && observer_.frame_due(step_, time_, state.last)) {
     const auto t0 = Clock::now();

@@ -3,6 +3,7 @@
 #include "cosim/output/output_window.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace cosim::coupler {
 
@@ -36,6 +37,7 @@ void RunRecorder::on_setup(const wire::Setup& dem_setup) {
   inertia_ = shapes.inertia;
   file_.write_particles(shapes);
   file_.set_attribute("/particles", "dt", dem_setup.dt, "s");
+  if (dem_setup.energy) energy_.emplace(file_, with_fluid_);
   if (!with_fluid_) return;
   const std::size_t n = dem_setup.particles.size();
   if (fluid_fields_) {
@@ -77,11 +79,30 @@ void RunRecorder::on_state(const StepState& state, const wire::FluidFrame* fluid
   }
   last_com_ = mass_moment / total_mass;
   const auto step = static_cast<std::int64_t>(state.step);
+  if (energy_) write_energy(state);
   file_.append_series({state.time, step, *last_com_, kinetic, potential});
   if (with_fluid_) write_fluid(state, fluid_frame);
   file_.append_frame({state.time, step, position, angle, velocity, angular_velocity});
   schedule_->written(state.time);
   last_written_ = state.step;
+}
+
+void RunRecorder::write_energy(const StepState& state) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  output::ParticleEnergyRow p{nan, nan, nan, nan, nan, nan, nan, nan, nan, nan};
+  output::FluidEnergyRow f{nan, 0.0, 0.0, 0.0};  // a fluid without energy integrals (none sent): its terms stay 0
+  if (const wire::DemEnergy* e = state.dem_energy) {  // else a DEM that sent its budget in the Setup only: unknown
+    p = {e->kinetic_translational, e->kinetic_rotational, e->elastic,   e->tangential_spring,
+         e->normal_damping,        e->tangential_damping, e->sliding,   e->wall_work,
+         e->contact_model_work,    e->residual};
+    f.fluid_load_work = e->external_work;
+  }
+  if (!with_fluid_) return energy_->append(p);
+  if (const FluidEnergyLedger* last_solve = state.fluid_energy) {
+    const FluidEnergyLedger l = carried_to(*last_solve, state.time);
+    f = {f.fluid_load_work, l.kinetic, l.dissipation, l.gravity_work};
+  }
+  energy_->append(p, f);
 }
 
 void RunRecorder::write_fluid(const StepState& state, const wire::FluidFrame* fluid_frame) {

@@ -12,6 +12,7 @@
 
 #include "cosim/dem/checkpoint.hpp"
 #include "cosim/dem/from_scenario.hpp"
+#include "cosim/dem/recording.hpp"
 #include "cosim/output/checkpoint_file.hpp"
 #include "cosim/dem/simulation.hpp"
 #include "cosim/dem/simulation_state.hpp"
@@ -21,6 +22,7 @@
 #include "cosim/wire/solver_server.hpp"
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <algorithm>
@@ -53,6 +55,14 @@ std::vector<wire::ParticleState> states_of(const Simulation& sim) {
   return out;
 }
 
+/// The budget as the wire carries it (cosim.proto DemEnergy).
+wire::DemEnergy energy_of(const Simulation& sim) {
+  const EnergyBudget b = sim.energy_budget();
+  return {b.kinetic_translational, b.kinetic_rotational, b.potential,     b.elastic,
+          b.tangential_spring,     b.normal_damping,     b.tangential_damping, b.sliding,
+          b.wall_work,             b.external_work,      b.contact_model_work, energy_residual(b)};
+}
+
 class DemServer final : public wire::SolverBackend {
  public:
   Started start(const wire::Hello& hello) override {
@@ -76,6 +86,7 @@ class DemServer final : public wire::SolverBackend {
     for (const auto& p : sim_->particles()) setup.particles.push_back({id++, p.body, p.mass, p.inertia});
     setup.initial = states_of(*sim_);
     setup.walls = walls_of(sim_->wall_velocities(sim_->time()));
+    setup.energy = energy_of(*sim_);
     forces_.assign(sim_->particles().size(), Eigen::Vector2d::Zero());
     torques_.assign(sim_->particles().size(), 0.0);
 
@@ -136,6 +147,11 @@ class DemServer final : public wire::SolverBackend {
     reply.time = sim_->time();
     reply.states = states_of(*sim_);
     reply.walls = walls_of(sim_->wall_velocities(sim_->time()));
+    reply.dem_energy = energy_of(*sim_);
+    if (sim_->chattering() && !warned_chattering_) {  // as `dem run` does (recording.cpp): once a run
+      spdlog::warn("{}", chattering_warning(*sim_->chattering(), sim_->chattering_contacts(), sim_->dt()));
+      warned_chattering_ = true;
+    }
     reply.seconds.compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return reply;
   }
@@ -192,6 +208,7 @@ class DemServer final : public wire::SolverBackend {
   bool keep_start_state_ = false;             ///< implicit coupling: steps may be repeated
   std::optional<SimulationState> start_state_;  ///< before the last request's steps
   std::uint64_t last_step_ = 0;
+  bool warned_chattering_ = false;
   std::vector<Eigen::Vector2d> forces_;
   std::vector<double> torques_;
 };

@@ -5,12 +5,14 @@
 //                   coupling, first restore the snapshot taken before the last step); reply the per-core loads:
 //                   the variationally consistent (residual) force and torque, which the DEM is given, and the
 //                   boundary integrals' pressure part eq. (6) and viscous part eqs. (7)-(8); torques about the
-//                   core centroid (the particle's centre of mass: the core is the outline scaled about it)
+//                   core centroid (the particle's centre of mass: the core is the outline scaled about it); and
+//                   the flow's energy integrals (flow_energy.hpp)
 //   FrameRequest -> mesh vertices, triangles, velocity and pressure at the vertices
 //   CheckpointRequest -> write PoreFlow::snapshot() into the group /fluid of the coupled checkpoint file
 //                   (fluid::write_state), or restore it from there (after the Setup of a restart)
 #include "serve.hpp"
 
+#include "cosim/fluid/flow_energy.hpp"
 #include "cosim/fluid/pore_flow.hpp"
 #include "cosim/geometry/polygon.hpp"
 #include "cosim/fluid/pore_flow_scenario.hpp"
@@ -162,8 +164,13 @@ class PoreFlowServer final : public wire::SolverBackend {
       reply.loads[i].viscous = {f.viscous, f.torque_viscous};     // eqs. (7)-(8)
       reply.loads[i].reaction = wire::Load{f.applied_force(), f.applied_torque()};  // the residual load (after a step)
     }
+    const auto energy_start = std::chrono::steady_clock::now();
+    const FlowEnergy energy =
+        flow_energy(flow_->space(), flow_->state().velocity, config_.density, config_.viscosity, config_.gravity);
+    reply.fluid_energy = wire::FluidEnergy{energy.kinetic, energy.dissipation_rate, energy.gravity_power};
+    const double energy_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - energy_start).count();
     reply.seconds.mesh = result.seconds.mesh_motion + result.seconds.remesh;
-    reply.seconds.compute = std::max(0.0, result.seconds.total - reply.seconds.mesh) + keep_seconds;
+    reply.seconds.compute = std::max(0.0, result.seconds.total - reply.seconds.mesh) + keep_seconds + energy_seconds;
     reply.seconds.assemble = result.seconds.assemble;
     reply.seconds.factor = result.seconds.factor;
     reply.seconds.solve = result.seconds.solve;

@@ -1,7 +1,7 @@
 # The coupler: unit tests of its pure parts, and system tests that run the `coupler` executable against the
 # drag-law fluid and tiny fake DEMs (fake_dem.cpp) that die, hang or signal the coupler on purpose.
 cosim_add_test(NAME test_coupler_units SOURCES test_fluid_load_schedule.cpp test_fluid_step_policy.cpp test_output_schedule.cpp
-  test_coupling_keys.cpp test_interface_relaxation.cpp
+  test_coupling_keys.cpp test_interface_relaxation.cpp test_fluid_energy_ledger.cpp
   LIBS cosim::coupler LABELS unit TIMEOUT 30)
 # The DEM's side of the contract: loads set before the first step act from t = 0.
 cosim_add_test(NAME test_coupler_dem_loads SOURCES test_dem_external_loads.cpp LIBS cosim::dem LABELS unit TIMEOUT 30)
@@ -22,6 +22,7 @@ add_dependencies(test_coupler_system coupler drag_fluid fake_dem fake_dem_dies f
 
 # With the real DEM (dem serve): the dry identity with `dem run`, and the cost of sub-cycling.
 cosim_add_test(NAME test_coupler_with_dem SOURCES test_dry_identity.cpp test_subcycling.cpp test_variable_step.cpp
+  test_coupled_energy.cpp
   test_error_controlled_step.cpp coupler_harness.cpp
   LIBS cosim::coupler cosim::output LABELS verification TIMEOUT 180)
 add_dependencies(test_coupler_with_dem coupler drag_fluid dem)

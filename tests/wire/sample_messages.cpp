@@ -26,6 +26,7 @@ Setup sample_setup(int n) {
   s.end_time = 1.5;
   s.initial = sample_states(n);
   s.walls = {{Wall::bottom, {0.0, 0.125}}, {Wall::top, {-0.5, 0.0}}};
+  s.energy = DemEnergy{0.5, 0.25, -1.5, 1e-3, 2e-4, 0.125, 0.0625, 3e-2, 0.75, -0.375, 1.5e-3, -2e-9};
   return s;
 }
 
@@ -50,6 +51,8 @@ StepReply sample_step_reply(int n) {
   r.walls = {{Wall::bottom, {0.0, 0.0625}}};
   r.seconds = {0.5, 0.25};
   r.remeshes = 3;
+  r.dem_energy = DemEnergy{1.5, 0.5, -2.5, 2e-3, 4e-4, 0.25, 0.125, 6e-2, 1.75, -0.875, 3e-3, 4e-9};
+  r.fluid_energy = FluidEnergy{1e-6, 2.5e-4, -1.25e-3};
   return r;
 }
 

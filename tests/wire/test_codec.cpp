@@ -74,6 +74,15 @@ TEST(WireCodec, RejectsNonFiniteNumbersNamingTheField) {
   auto what = wire_error_of([&] { decode(encode(reply), "dem"); });
   EXPECT_NE(what.find("(StepReply): states.vy[2] is not finite"), std::string::npos) << what;
 
+  reply = testing::sample_step_reply(3);
+  reply.fluid_energy->dissipation_rate = std::numeric_limits<double>::infinity();
+  what = wire_error_of([&] { decode(encode(reply), "fluid"); });
+  EXPECT_NE(what.find("fluid_energy.dissipation_rate is not finite"), std::string::npos) << what;
+  reply = testing::sample_step_reply(3);
+  reply.dem_energy->sliding = std::numeric_limits<double>::quiet_NaN();
+  what = wire_error_of([&] { decode(encode(reply), "dem"); });
+  EXPECT_NE(what.find("dem_energy.sliding is not finite"), std::string::npos) << what;
+
   auto request = testing::sample_step_request(3);
   request.loads[1].torque = std::numeric_limits<double>::infinity();
   what = wire_error_of([&] { decode(encode(request), "coupler"); });

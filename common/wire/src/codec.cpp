@@ -98,6 +98,21 @@ void put(const std::vector<Load>& loads, pb::ParticleLoads* out) {
   }
 }
 
+void put(const DemEnergy& e, pb::DemEnergy* out) {
+  out->set_kinetic_translational(e.kinetic_translational);
+  out->set_kinetic_rotational(e.kinetic_rotational);
+  out->set_potential(e.potential);
+  out->set_elastic(e.elastic);
+  out->set_tangential_spring(e.tangential_spring);
+  out->set_normal_damping(e.normal_damping);
+  out->set_tangential_damping(e.tangential_damping);
+  out->set_sliding(e.sliding);
+  out->set_wall_work(e.wall_work);
+  out->set_external_work(e.external_work);
+  out->set_contact_model_work(e.contact_model_work);
+  out->set_residual(e.residual);
+}
+
 void put(const std::vector<FluidLoad>& loads, pb::FluidLoads* out) {
   for (const auto& l : loads) {
     out->mutable_pressure()->add_fx(l.pressure.force.x());
@@ -157,6 +172,7 @@ struct Encoder {
     p->set_end_time(m.end_time);
     put(m.initial, p->mutable_initial());
     put(m.walls, p->mutable_walls());
+    if (m.energy) put(*m.energy, p->mutable_energy());
   }
   void operator()(const Ready& m) {
     auto* p = env.mutable_ready();
@@ -190,6 +206,13 @@ struct Encoder {
     p->set_remeshes(m.remeshes);
     p->set_factorizations(m.factorizations);
     p->set_krylov_iterations(m.krylov_iterations);
+    if (m.dem_energy) put(*m.dem_energy, p->mutable_dem_energy());
+    if (m.fluid_energy) {
+      auto* q = p->mutable_fluid_energy();
+      q->set_kinetic(m.fluid_energy->kinetic);
+      q->set_dissipation_rate(m.fluid_energy->dissipation_rate);
+      q->set_gravity_power(m.fluid_energy->gravity_power);
+    }
   }
   void operator()(const FrameRequest& m) { env.mutable_frame_request()->set_step(m.step); }
   void operator()(const FluidFrame& m) {
@@ -306,6 +329,18 @@ Handshake get(const pb::Handshake& p, const Checker& check) {
   return m;
 }
 
+DemEnergy get(const pb::DemEnergy& q, const Checker& check, const std::string& field) {
+  const double values[] = {q.kinetic_translational(), q.kinetic_rotational(), q.potential(), q.elastic(),
+                           q.tangential_spring(), q.normal_damping(), q.tangential_damping(), q.sliding(),
+                           q.wall_work(), q.external_work(), q.contact_model_work(), q.residual()};
+  const char* names[] = {"kinetic_translational", "kinetic_rotational", "potential", "elastic",
+                         "tangential_spring", "normal_damping", "tangential_damping", "sliding",
+                         "wall_work", "external_work", "contact_model_work", "residual"};
+  for (std::size_t k = 0; k < std::size(values); ++k) check.finite(values[k], field + "." + names[k]);
+  return {values[0], values[1], values[2], values[3], values[4],  values[5],
+          values[6], values[7], values[8], values[9], values[10], values[11]};
+}
+
 Setup get(const pb::Setup& p, const Checker& check) {
   const int n = p.ids_size();
   check.same_size(p.offsets_size(), n + 1, "offsets", "ids + 1");
@@ -358,6 +393,7 @@ Setup get(const pb::Setup& p, const Checker& check) {
       check.fail("initial.ids[" + std::to_string(i) + "] = " + std::to_string(m.initial[i].id) +
                  " differs from ids[" + std::to_string(i) + "] = " + std::to_string(m.particles[i].id));
   m.walls = get(p.walls(), check);
+  if (p.has_energy()) m.energy = get(p.energy(), check, "energy");
   return m;
 }
 
@@ -411,6 +447,14 @@ StepReply get(const pb::StepReply& p, const Checker& check) {
   m.remeshes = p.remeshes();
   m.factorizations = p.factorizations();
   m.krylov_iterations = p.krylov_iterations();
+  if (p.has_dem_energy()) m.dem_energy = get(p.dem_energy(), check, "dem_energy");
+  if (p.has_fluid_energy()) {
+    const auto& q = p.fluid_energy();
+    check.finite(q.kinetic(), "fluid_energy.kinetic");
+    check.finite(q.dissipation_rate(), "fluid_energy.dissipation_rate");
+    check.finite(q.gravity_power(), "fluid_energy.gravity_power");
+    m.fluid_energy = FluidEnergy{q.kinetic(), q.dissipation_rate(), q.gravity_power()};
+  }
   return m;
 }
 

@@ -135,6 +135,8 @@ class CoupledRun {
   std::vector<wire::ParticleState> states_;
   std::vector<wire::WallVelocity> walls_;
   std::vector<wire::FluidLoad> fluid_loads_;
+  std::optional<wire::DemEnergy> dem_energy_;      ///< the DEM's budget as its last reply (or its Setup)
+  std::optional<FluidEnergyLedger> fluid_energy_;  ///< accumulated over the accepted fluid solves
   std::uint64_t step_ = 0;
   double time_ = 0.0;
   std::uint64_t fluid_step_ = 0;

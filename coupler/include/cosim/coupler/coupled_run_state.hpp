@@ -3,6 +3,7 @@
 // (coupled_checkpoint.hpp, docs/reliability.md "Coupled checkpoints").
 #pragma once
 
+#include "cosim/coupler/fluid_energy_ledger.hpp"
 #include "cosim/coupler/fluid_load_schedule.hpp"
 #include "cosim/wire/messages.hpp"
 
@@ -26,6 +27,8 @@ struct CoupledRunState {
   std::vector<wire::WallVelocity> walls;    ///< at `time`
   std::vector<wire::FluidLoad> fluid_loads; ///< of the last accepted fluid solve (empty when dry)
   std::optional<FluidSample> schedule_previous, schedule_latest;  ///< the load schedule's two solutions
+  std::optional<wire::DemEnergy> dem_energy;          ///< the DEM's energy budget at `time`, as its last reply
+  std::optional<FluidEnergyLedger> fluid_energy;      ///< the fluid's cumulative energy terms
 };
 
 }  // namespace cosim::coupler

@@ -1,6 +1,7 @@
 // What the coupled time loop reports, step by step, to whoever records it (the HDF5 recorder, tests).
 #pragma once
 
+#include "cosim/coupler/fluid_energy_ledger.hpp"
 #include "cosim/wire/messages.hpp"
 
 #include <cstdint>
@@ -17,6 +18,10 @@ struct StepState {
   /// The latest fluid solution (N, pressure and viscous parts), null in a dry run.
   const std::vector<wire::FluidLoad>* fluid_loads = nullptr;
   bool last = false;  ///< the last state of the run (the end time is reached)
+  /// The DEM's energy budget at `time` (null: the DEM keeps none), the fluid's cumulative terms (null: dry, or a
+  /// fluid that sends no energy integrals).
+  const wire::DemEnergy* dem_energy = nullptr;
+  const FluidEnergyLedger* fluid_energy = nullptr;
 };
 
 class RunObserver {

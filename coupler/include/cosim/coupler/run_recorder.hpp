@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cosim/coupler/run_observer.hpp"
+#include "cosim/output/energy_columns.hpp"
 #include "cosim/output/output_window.hpp"
 #include "cosim/output/run_file.hpp"
 #include "cosim/scenario/scenario.hpp"
@@ -64,6 +65,7 @@ class RunRecorder final : public RunObserver {
 
  private:
   void write_fluid(const StepState& state, const wire::FluidFrame* fluid_frame);
+  void write_energy(const StepState& state);
 
   output::RunFile& file_;
   Eigen::Vector2d gravity_;
@@ -74,6 +76,8 @@ class RunRecorder final : public RunObserver {
   std::optional<std::uint64_t> last_written_;
   std::vector<double> mass_, inertia_;
   std::optional<Eigen::Vector2d> last_com_;
+  /// The energy budget's /series/energy (output/energy_columns.hpp), when the DEM's Setup carries its budget.
+  std::optional<output::EnergyColumns> energy_;
   // Fluid forces when the fluid provides no fields (else RunFile::append_fluid_frame writes them).
   output::AppendableDataset* force_ = nullptr;
   output::AppendableDataset* force_pressure_ = nullptr;

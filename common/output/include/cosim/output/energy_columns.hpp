@@ -23,19 +23,36 @@ struct ParticleEnergyRow {
   double residual = 0.0;            ///< the imbalance
 };
 
+/// The fluid's columns of a coupled run, J/m, after the particles' (coupler/fluid_energy_ledger.hpp).
+struct FluidEnergyRow {
+  double fluid_load_work = 0.0;      ///< cumulative work of the fluid's loads on the particles (the DEM's)
+  double fluid_kinetic = 0.0;        ///< ∫ ½ρ|u|² at the last fluid solve
+  double viscous_dissipation = 0.0;  ///< cumulative ∫∫ 2μ D:D
+  double fluid_gravity_work = 0.0;   ///< cumulative ∫∫ ρ g·u
+};
+
 /// The value of /series@energy_columns: the column names of /series/energy.
 inline constexpr const char* kEnergyColumnNames =
     "kinetic_translational,kinetic_rotational,elastic,tangential_spring,normal_damping,tangential_damping,sliding,"
     "wall_work,contact_model_work,residual";
+/// The same for a coupled run with a fluid: the particles' ten, then the fluid's four.
+inline constexpr const char* kCoupledEnergyColumnNames =
+    "kinetic_translational,kinetic_rotational,elastic,tangential_spring,normal_damping,tangential_damping,sliding,"
+    "wall_work,contact_model_work,residual,fluid_load_work,fluid_kinetic,viscous_dissipation,fluid_gravity_work";
 
 /// Registers /series/energy (before the first series row) and appends one row per series row.
 class EnergyColumns {
  public:
-  explicit EnergyColumns(RunFile& file);
+  /// `with_fluid`: the 14 columns of kCoupledEnergyColumnNames, else the 10 of kEnergyColumnNames.
+  explicit EnergyColumns(RunFile& file, bool with_fluid = false);
+  /// @pre constructed without fluid
   void append(const ParticleEnergyRow& row);
+  /// @pre constructed with fluid
+  void append(const ParticleEnergyRow& row, const FluidEnergyRow& fluid);
 
  private:
   AppendableDataset* energy_;
+  bool with_fluid_;
 };
 
 }  // namespace cosim::output

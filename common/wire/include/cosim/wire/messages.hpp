@@ -102,6 +102,14 @@ struct Handshake {
   friend bool operator==(const Handshake&, const Handshake&) = default;
 };
 
+/// DEM -> coupler: the energy budget at a time, J/m (cosim.proto DemEnergy).
+struct DemEnergy {
+  double kinetic_translational = 0.0, kinetic_rotational = 0.0, potential = 0.0, elastic = 0.0,
+         tangential_spring = 0.0, normal_damping = 0.0, tangential_damping = 0.0, sliding = 0.0, wall_work = 0.0,
+         external_work = 0.0, contact_model_work = 0.0, residual = 0.0;
+  friend bool operator==(const DemEnergy&, const DemEnergy&) = default;
+};
+
 /// DEM -> coupler after the Handshake (full outlines); coupler -> fluid (cores). Sent once per run.
 struct Setup {
   std::vector<ParticleShape> particles;
@@ -112,6 +120,7 @@ struct Setup {
   double end_time = 0.0;    ///< s
   std::vector<ParticleState> initial;  ///< same order and ids as `particles`
   std::vector<WallVelocity> walls;     ///< at start_time
+  std::optional<DemEnergy> energy;     ///< DEM -> coupler: the energy budget at start_time
   friend bool operator==(const Setup&, const Setup&) = default;
 };
 
@@ -145,6 +154,14 @@ struct SolverSeconds {
   friend bool operator==(const SolverSeconds&, const SolverSeconds&) = default;
 };
 
+/// fluid -> coupler: the flow's energy integrals at the reply's time (cosim.proto FluidEnergy).
+struct FluidEnergy {
+  double kinetic = 0.0;           ///< J/m
+  double dissipation_rate = 0.0;  ///< W/m, ∫ 2μ D:D
+  double gravity_power = 0.0;     ///< W/m, ∫ ρ g·u
+  friend bool operator==(const FluidEnergy&, const FluidEnergy&) = default;
+};
+
 /// solver -> coupler: the step is done, the solver is at `time`.
 struct StepReply {
   std::uint64_t step = 0;
@@ -156,6 +173,8 @@ struct StepReply {
   std::uint32_t remeshes = 0;
   std::uint32_t factorizations = 0;     ///< fluid: numeric factorizations during this step
   std::uint32_t krylov_iterations = 0;  ///< fluid: Krylov iterations on a reused factorization
+  std::optional<DemEnergy> dem_energy;      ///< from a DEM that keeps an energy budget
+  std::optional<FluidEnergy> fluid_energy;  ///< from a fluid that computes its energy integrals
   friend bool operator==(const StepReply&, const StepReply&) = default;
 };
 
