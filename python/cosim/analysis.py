@@ -247,6 +247,10 @@ ENERGY_SUPPLIED = ("energy_wall_work", "energy_contact_model_work")
 ENERGY_DISSIPATED = ("energy_normal_damping", "energy_tangential_damping", "energy_sliding")
 ENERGY_STORED = ("potential_energy", "energy_kinetic_translational", "energy_kinetic_rotational", "energy_elastic",
                  "energy_tangential_spring")
+# A coupled run with a fluid: the work of the fluid's loads on the particles (negative: energy handed to the fluid),
+# then the fluid's own lines (its kinetic energy, its viscous dissipation, gravity's work on it).
+ENERGY_FLUID = ("energy_fluid_load_work", "energy_fluid_kinetic", "energy_viscous_dissipation",
+                "energy_fluid_gravity_work")
 
 
 def energy_intervals(run):
@@ -261,12 +265,16 @@ def energy_intervals(run):
 
 def energy_split(run) -> list[dict]:
     """Per interval of energy_intervals: the change of every line of the budget (J/m), and each as a fraction of
-    what the walls supplied in it. The lines balance: Σ dissipated + Σ Δstored = wall work + contact-model work +
-    Δresidual (the integrator's error)."""
+    what the walls supplied in it. The particles' lines balance: Σ dissipated + Σ Δstored = wall work + contact-model
+    work (+ fluid-load work in a coupled run) + Δresidual (the integrator's error). A coupled run adds the fluid's
+    lines (ENERGY_FLUID): what the fluid took from the particles (−fluid-load work) went into its kinetic energy
+    and its viscous dissipation, less gravity's work on it and the walls' power on it (not booked)."""
     if "energy_residual" not in run.energy:
-        raise ValueError(f"{run.path}: no energy budget (/series/energy; written by dem run and dem prepare)")
+        raise ValueError(f"{run.path}: no energy budget (/series/energy; written by dem run, dem prepare and "
+                         "coupler run)")
     columns = {**run.energy, "potential_energy": run.potential_energy}
-    lines = ENERGY_SUPPLIED + ENERGY_DISSIPATED + ENERGY_STORED + ("energy_residual",)
+    fluid = ENERGY_FLUID if all(k in run.energy for k in ENERGY_FLUID) else ()
+    lines = ENERGY_SUPPLIED + ENERGY_DISSIPATED + ENERGY_STORED + ("energy_residual",) + fluid
     rows = []
     for label, a, b in energy_intervals(run):
         change = {k: float(np.interp(b, run.series_time, columns[k]) - np.interp(a, run.series_time, columns[k]))

@@ -149,8 +149,12 @@ def energy_split(intervals: dict, path):
     lines = [("energy_normal_damping", "normal damping"), ("energy_tangential_damping", "tangential damping"),
              ("energy_sliding", "Coulomb sliding"), ("potential_energy", "Δ potential"),
              ("energy_elastic", "Δ elastic (contacts)"), ("energy_tangential_spring", "Δ tangential springs"),
-             ("energy_kinetic_translational", "Δ kinetic"), ("energy_kinetic_rotational", "Δ kinetic, rotation")]
-    bars = [(f"{lab}\n{row['interval']}", row["fraction_of_wall_work"]) for lab, rows in intervals.items()
+             ("energy_kinetic_translational", "Δ kinetic"), ("energy_kinetic_rotational", "Δ kinetic, rotation"),
+             ("to_fluid", "to the fluid (−fluid-load work)")]
+    # A dry run has no fluid line: its share is 0. A coupled run's −fluid-load work is what the fluid took.
+    bars = [(f"{lab}\n{row['interval']}",
+             {**row["fraction_of_wall_work"], "to_fluid": -row["fraction_of_wall_work"].get("energy_fluid_load_work", 0.0)})
+            for lab, rows in intervals.items()
             for row in rows if row["fraction_of_wall_work"]["energy_wall_work"] is not None]
     fig, ax = plt.subplots(figsize=(max(6, 0.9 * len(bars) + 3), 4))
     x = np.arange(len(bars))

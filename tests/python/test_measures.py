@@ -480,5 +480,44 @@ class EnergyCommand(unittest.TestCase):
             self.assertEqual(old.returncode, 1)
             self.assertIn("old.h5: no energy budget", old.stderr)
 
+    def test_a_coupled_runs_fluid_lines(self):
+        # As above, with a fluid: of the walls' work the particles hand 0.3 to the fluid (fluid-load work −0.3),
+        # damping takes 0.4, sliding 0.2, the potential energy rises by 0.1 (0.4 + 0.2 + 0.1 = 1 − 0.3); the fluid
+        # dissipates 0.25 of it and keeps 0.05 as kinetic energy. Those fractions come back exactly in each tap.
+        import subprocess
+        import tempfile
+        import h5py
+        with tempfile.TemporaryDirectory() as d:
+            d = Path(d)
+            t = np.linspace(0.0, 0.05, 501)
+            write_tapped_run(d / "run.h5", t, t, 0.1, 1e-3, 0.01, 0.02)
+            wall = 50.0 * np.clip(t - 0.01, 0.0, None)
+            with h5py.File(d / "run.h5", "a") as f:
+                del f["/series/potential_energy"]
+                f["/series/potential_energy"] = 0.25 + 0.1 * wall
+                lines = {"wall_work": wall, "normal_damping": 0.4 * wall, "sliding": 0.2 * wall,
+                         "fluid_load_work": -0.3 * wall, "viscous_dissipation": 0.25 * wall,
+                         "fluid_kinetic": 0.05 * wall}
+                names = ("kinetic_translational", "kinetic_rotational", "elastic", "tangential_spring",
+                         "normal_damping", "tangential_damping", "sliding", "wall_work", "contact_model_work",
+                         "residual", "fluid_load_work", "fluid_kinetic", "viscous_dissipation", "fluid_gravity_work")
+                f["/series/energy"] = np.column_stack([lines.get(name, np.zeros_like(t)) for name in names])
+                f["/series"].attrs["energy_columns"] = ",".join(names)
+            tool = Path(__file__).resolve().parents[2] / "tools" / "analyze"
+            done = subprocess.run(["/usr/bin/python3", str(tool), "energy", str(d / "run.h5"), "--label", "r",
+                                   "--out", str(d / "out")], capture_output=True, text=True, timeout=100)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            intervals = json.loads(done.stdout)["r"]["intervals"]
+            for i in intervals[1:]:
+                share = i["fraction_of_wall_work"]
+                for key, value in (("energy_normal_damping", 0.4), ("energy_sliding", 0.2), ("potential_energy", 0.1),
+                                   ("energy_fluid_load_work", -0.3), ("energy_viscous_dissipation", 0.25),
+                                   ("energy_fluid_kinetic", 0.05), ("energy_fluid_gravity_work", 0.0),
+                                   ("energy_residual", 0.0)):
+                    self.assertAlmostEqual(share[key], value, places=12)
+            self.assertTrue((d / "out" / "energy.png").exists())
+            with (d / "out" / "energy.csv").open() as f:
+                self.assertEqual(len(list(csv.DictReader(f))), 3 * 15)   # intervals × lines
+
 if __name__ == "__main__":
     unittest.main()
