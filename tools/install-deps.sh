@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-dev llvm libomp-dev
   python3-h5py python3-matplotlib python3-numpy python3-yaml python3-pytest python3-setuptools python3-pip
+  paraview python3-paraview
 )
 
 missing=()

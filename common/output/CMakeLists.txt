@@ -5,6 +5,7 @@ add_library(cosim_output
   src/run_file.cpp
   src/run_file_reader.cpp
   src/xdmf.cpp
+  src/xdmf_views.cpp
   src/logging.cpp
   src/progress.cpp
   src/summary.cpp

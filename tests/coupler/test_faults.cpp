@@ -124,6 +124,7 @@ TEST(CouplerFaults, ExistingOutputIsKeptWithoutForce) {
   EXPECT_EQ(read_text(out), "precious");
   std::filesystem::remove(out);
   std::filesystem::remove(dir.path() / "run.xmf");
+  std::filesystem::remove(dir.path() / "run.xmf.h5");
   r = run_coupler({"run", scenario.string(), "--out", out.string()}, dir);
   EXPECT_EQ(r.status.describe(), "exit status 0") << r.err;
   r = run_coupler({"run", scenario.string(), "--out", out.string(), "--force"}, dir);

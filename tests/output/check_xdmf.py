@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Checks an XDMF sidecar against its HDF5 file: the XML is well formed, every HDF DataItem names a dataset that
-exists with exactly the declared dimensions, every HyperSlab stays inside its dataset and yields the declared
+exists with exactly the declared dimensions and holds no fill value, every view (a virtual dataset of the views
+file) maps a block inside a dataset of the run file, every HyperSlab stays inside its dataset and yields the declared
 size, topologies index existing points, attributes have one value per cell or node, and each Temporal collection
 has the expected number of time steps with increasing times.
 
@@ -48,12 +49,26 @@ class Checker:
         file_name, path = item.text.strip().split(":", 1)
         f = self.h5(file_name)
         assert path in f, f"{file_name}: no dataset {path}"
+        if f[path].is_virtual:
+            self.check_view(file_name, f[path])
         data = f[path][()]
+        assert np.isfinite(data).all() if data.dtype.kind == "f" else (data >= 0).all(), f"{path}: fill values"
         declared = dims(item.get("Dimensions"))
         assert list(data.shape) == declared, f"{path}: shape {data.shape}, declared {declared}"
         kind = item.get("NumberType", "Float")
         assert (kind == "Int") == np.issubdtype(data.dtype, np.integer), f"{path}: NumberType {kind} vs {data.dtype}"
         return data
+
+    def check_view(self, file_name, view):
+        """A views-file dataset maps one block of a dataset of the run file next to it, inside that dataset."""
+        (mapping,) = view.virtual_sources()
+        assert mapping.file_name != file_name and "/" not in mapping.file_name, f"{view.name}: source {mapping.file_name}"
+        source = self.h5(mapping.file_name)
+        assert mapping.dset_name in source, f"{view.name}: {mapping.file_name} has no dataset {mapping.dset_name}"
+        first, last = mapping.src_space.get_select_bounds()
+        shape = source[mapping.dset_name].shape
+        assert len(first) == len(shape) and all(0 <= a <= b < n for a, b, n in zip(first, last, shape)), \
+            f"{view.name}: block {first}..{last} outside {mapping.dset_name} {shape}"
 
     def grid(self, grid):
         topology, geometry = grid.find("Topology"), grid.find("Geometry")

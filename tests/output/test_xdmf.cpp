@@ -1,12 +1,15 @@
-// XDMF sidecars: well-formed XML whose every reference names a dataset of the run file with the declared shape
-// (checked by check_xdmf.py with Python's xml module and h5py), rewritten atomically, and regenerated from the file
-// alone identically.
+// XDMF sidecars: well-formed XML whose every reference names a whole dataset with the declared shape, each per-frame
+// one a view of the views file mapping one frame's block of a run-file dataset (checked by check_xdmf.py with
+// Python's xml module and h5py), rewritten atomically, and regenerated from the file alone identically. That
+// ParaView's readers open them and show the run file's values is tests/visualisation/test_paraview.py.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "cosim/output/run_file.hpp"
+#include "cosim/output/run_paths.hpp"
 #include "cosim/output/xdmf.hpp"
 #include "run_fixture.hpp"
 #include "test_support.hpp"
@@ -61,11 +64,14 @@ TEST(Xdmf, SidecarIsWellFormedAndReferencesExistingDatasetsWithTheirShapes) {
   EXPECT_EQ(check_xdmf(xmf, 4), 0);
   const std::string text = testing::file_bytes(xmf);
   EXPECT_THAT(text, HasSubstr("TopologyType=\"Mixed\" NumberOfElements=\"2\""));
-  EXPECT_THAT(text, HasSubstr("coupled.h5:/frames/world_vertices"));
+  EXPECT_THAT(text, HasSubstr("coupled.h5:/particles/xdmf_topology"));
+  EXPECT_THAT(text, HasSubstr(">coupled.xmf.h5:/particles/3/world_vertices</DataItem>"));
+  EXPECT_THAT(text, HasSubstr(">coupled.xmf.h5:/fluid/2/pressure</DataItem>"));
   EXPECT_THAT(text, HasSubstr("TopologyType=\"Triangle\" NumberOfElements=\"4\""));  // the re-meshed frames
+  EXPECT_EQ(text.find("HyperSlab"), std::string::npos);  // ParaView's readers fail on HyperSlab DataItems
   // The checker must catch a wrong reference (a test that cannot fail is no test).
   std::string broken = text;
-  broken.replace(broken.find("/frames/velocity"), 16, "/frames/velocitx");
+  broken.replace(broken.find("/particles/1/velocity"), 21, "/particles/1/velocitx");
   testing::write_bytes(path.parent_path() / "broken.xmf", broken);
   EXPECT_NE(check_xdmf(path.parent_path() / "broken.xmf", 4), 0);
 }
@@ -73,9 +79,12 @@ TEST(Xdmf, SidecarIsWellFormedAndReferencesExistingDatasetsWithTheirShapes) {
 TEST(Xdmf, RegeneratedFromTheFileAloneTheSidecarIsTheSame) {
   const auto path = write_coupled_run(scratch_folder());
   const std::string written = testing::file_bytes(xdmf_path_for(path));
+  const std::string views = testing::file_bytes(xdmf_views_path_for(path));
   std::filesystem::remove(xdmf_path_for(path));
+  std::filesystem::remove(xdmf_views_path_for(path));
   EXPECT_EQ(write_xdmf_sidecar(path), xdmf_path_for(path));
   EXPECT_EQ(testing::file_bytes(xdmf_path_for(path)), written);
+  EXPECT_EQ(testing::file_bytes(xdmf_views_path_for(path)), views);  // no modification times in the views
 }
 
 // Copies every dataset of `from` into `to` (as a writer killed inside a flush would leave it: /frames/velocity with
@@ -150,8 +159,43 @@ TEST(Xdmf, ParticlesOnlyDocumentHasOneCollectionWithOneGridPerFrame) {
   }
   EXPECT_EQ(grids, 3U);
   EXPECT_THAT(text, HasSubstr("<Time Value=\"0.5\"/>"));
-  EXPECT_THAT(text, HasSubstr("<DataItem Dimensions=\"3 3\" Format=\"XML\">2 0 0  1 1 1  1 7 2</DataItem>"));
+  EXPECT_THAT(text, HasSubstr("<DataItem Dimensions=\"7 2\" NumberType=\"Float\" Precision=\"8\" "
+                              "Format=\"HDF\">run.xmf.h5:/particles/2/world_vertices</DataItem>"));
   EXPECT_EQ(text.find("Name=\"fluid\""), std::string::npos);
+  // Four views per frame; frame 2's outline is row 2 of /frames/world_vertices (3 x 7 x 2).
+  const XdmfSidecar sidecar = xdmf_sidecar(d);
+  ASSERT_EQ(sidecar.views.size(), 12U);
+  const XdmfView& outline = sidecar.views[8];
+  EXPECT_EQ(outline.name, "/particles/2/world_vertices");
+  EXPECT_EQ(outline.source, "/frames/world_vertices");
+  EXPECT_EQ(outline.source_dims, (std::vector<std::size_t>{3, 7, 2}));
+  EXPECT_EQ(outline.start, (std::vector<std::size_t>{2, 0, 0}));
+  EXPECT_EQ(outline.count, (std::vector<std::size_t>{1, 7, 2}));
+  EXPECT_EQ(outline.dims, (std::vector<std::size_t>{7, 2}));
+}
+
+TEST(Xdmf, AViewOfAMissingRunFileReadsNaNNotAPlausibleNumber) {
+  const auto folder = scratch_folder();
+  const auto views = folder / "gone.xmf.h5";
+  write_xdmf_views(views, "gone.h5", {{"/particles/0/angle", "/frames/angle", {1, 2}, {0, 0}, {1, 2}, {2}, false}});
+  const H5File file = H5File::open_read(views);
+  const std::vector<double> values = file.read_doubles("/particles/0/angle");
+  ASSERT_EQ(values.size(), 2U);
+  EXPECT_TRUE(std::isnan(values[0]) && std::isnan(values[1]));
+}
+
+TEST(Xdmf, AnExistingViewsFileIsReplacedOnlyWithForceAndOnlyWhenItIsHdf5) {
+  const auto path = write_coupled_run(scratch_folder());
+  std::filesystem::remove(xdmf_path_for(path));
+  const auto views = xdmf_views_path_for(path);
+  EXPECT_EQ(views.filename(), "coupled.xmf.h5");
+  EXPECT_THAT(testing::error_of([&] { check_sidecar_replaceable(path, OverwritePolicy::kRefuse); }),
+              HasSubstr("coupled.xmf.h5: exists (the XDMF sidecar's views of"));
+  EXPECT_EQ(testing::error_of([&] { check_sidecar_replaceable(path, OverwritePolicy::kOverwrite); }), "");
+  testing::write_bytes(views, "my notes");
+  EXPECT_THAT(testing::error_of([&] { check_sidecar_replaceable(path, OverwritePolicy::kOverwrite); }),
+              HasSubstr("exists and is not an HDF5 file (a file of 8 bytes)"));
+  EXPECT_EQ(testing::file_bytes(views), "my notes");
 }
 
 }  // namespace

@@ -42,7 +42,9 @@ def test_regenerated_sidecar_is_the_one_the_run_wrote(bin_dir, dry_run, tmp_path
     done = analyze(bin_dir, "sidecar", copy)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == str(copy.with_suffix(".xmf"))
-    assert copy.with_suffix(".xmf").read_bytes() == written.replace(b"run.h5", b"copy.h5")
+    assert copy.with_suffix(".xmf").read_bytes() == written.replace(b"run.h5", b"copy.h5").replace(b"run.xmf.h5",
+                                                                                                  b"copy.xmf.h5")
+    assert copy.with_suffix(".xmf.h5").exists()
 
 
 def test_an_existing_sidecar_is_replaced_only_with_force_and_only_an_xdmf_file(bin_dir, dry_run, tmp_path):

@@ -39,6 +39,7 @@ TEST(RunLength, AStepTheDemChoosesTooSmallToFinishIsRefusedByDemAndCouplerNaming
       EXPECT_FALSE(fs::exists(dir / "x.xmf")) << program << " " << set << ": created a sidecar";
       fs::remove(dir / "x.h5");
       fs::remove(dir / "x.xmf");
+      fs::remove(dir / "x.xmf.h5");
     }
   }
   // output.interval = 1e-300 writes every step: 0.8 s / 5.09e-6 s = 1.57e5 frames > the 1e5 of output.max_frames.

@@ -149,7 +149,7 @@ struct RunFile::State {
       xdmf.stored_rows["/fluid/mesh/triangles"] = fluid->mesh_triangles ? fluid->mesh_triangles->values().rows() : 0;
     }
     const auto start = std::chrono::steady_clock::now();
-    write_file_atomically(xdmf_path_for(file.path()), xdmf_document(xdmf));
+    write_xdmf_files(file.path(), xdmf);
     last_xdmf_write = std::chrono::steady_clock::now();
     // The sidecar grows with the frames: keep its rewrites under ~5 % of the run's wall time.
     xdmf_wait = std::max<std::chrono::duration<double>>(options.xdmf_rewrite_interval, 20 * (last_xdmf_write - start));

@@ -127,17 +127,26 @@ void check_replaceable(const RunPaths& paths, const Entry& output, const std::op
   }
 }
 
+// Rule 2 for one file of the sidecar: `role` names it ("the XDMF sidecar"), `kind` what an earlier one is ("an XDMF
+// file"), `is_kind` tells it.
+void check_sidecar_file_replaceable(const fs::path& file, const fs::path& run_file, OverwritePolicy overwrite,
+                                    const std::string& role, const std::string& kind, bool (*is_kind)(const fs::path&)) {
+  if (!file_identity(file).exists) return;
+  if (overwrite != OverwritePolicy::kOverwrite)
+    throw OutputError(file.string() + ": exists (" + role + " of " + run_file.string() +
+                      "); refusing to overwrite it (use --force to replace it, or set output.xdmf: false)");
+  if (!fs::is_regular_file(file) || !is_kind(file))
+    throw OutputError(file.string() + ": exists and is not " + kind + " (" + what_it_is(file) + "); --force replaces only " +
+                      role + " of an earlier run file");
+}
+
 }  // namespace
 
 void check_sidecar_replaceable(const fs::path& run_file, OverwritePolicy overwrite) {
-  const fs::path sidecar = xdmf_path_for(run_file);
-  if (!file_identity(sidecar).exists) return;
-  if (overwrite != OverwritePolicy::kOverwrite)
-    throw OutputError(sidecar.string() + ": exists (the XDMF sidecar of " + run_file.string() +
-                      "); refusing to overwrite it (use --force to replace it, or set output.xdmf: false)");
-  if (!fs::is_regular_file(sidecar) || !looks_like_xdmf(sidecar))
-    throw OutputError(sidecar.string() + ": exists and is not an XDMF file (" + what_it_is(sidecar) +
-                      "); --force replaces only the sidecar of an earlier run file");
+  check_sidecar_file_replaceable(xdmf_path_for(run_file), run_file, overwrite, "the XDMF sidecar", "an XDMF file",
+                                 looks_like_xdmf);
+  check_sidecar_file_replaceable(xdmf_views_path_for(run_file), run_file, overwrite, "the XDMF sidecar's views",
+                                 "an HDF5 file", has_hdf5_signature);
 }
 
 bool FileIdentity::operator==(const FileIdentity& other) const {
@@ -182,6 +191,7 @@ void check_run_paths(const RunPaths& paths, OverwritePolicy overwrite) {
   if (paths.sidecar) {
     sidecar = entry("the XDMF sidecar", xdmf_path_for(paths.output.path));
     entries.push_back(*sidecar);
+    entries.push_back(entry("the XDMF sidecar's views", xdmf_views_path_for(paths.output.path)));
   }
   if (paths.checkpoint) {
     checkpoint = entry(paths.checkpoint->role, paths.checkpoint->path);

@@ -1,5 +1,6 @@
-// XDMF v2 sidecars. Each frame is a Uniform grid inside a Temporal collection; each array is a HyperSlab that cuts
-// one frame out of an HDF5 dataset, so the sidecar stays small and never duplicates data.
+// XDMF v2 sidecars. Each frame is a Uniform grid inside a Temporal collection; each per-frame array is a plain
+// DataItem naming a virtual dataset of the views file, which maps one frame's block of a run-file dataset: the
+// sidecar stays small and never duplicates data, and no reader has to evaluate a HyperSlab.
 #include "cosim/output/xdmf.hpp"
 
 #include <unistd.h>
@@ -36,105 +37,118 @@ struct Hdf5Array {
   bool integer = false;
 };
 
-// A HyperSlab DataItem selecting start/count (stride 1) out of an HDF5 array; `result` is the shape it yields.
-void hyperslab(std::ostringstream& out, const std::string& h5_file, const Hdf5Array& array,
-               const std::vector<std::size_t>& start, const std::vector<std::size_t>& count,
-               const std::vector<std::size_t>& result, const std::string& indent) {
-  const std::vector<std::size_t> stride(start.size(), 1);
-  out << indent << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << join(result) << "\" Type=\"HyperSlab\">\n"
-      << indent << "  <DataItem Dimensions=\"3 " << start.size() << "\" Format=\"XML\">" << join(start) << "  "
-      << join(stride) << "  " << join(count) << "</DataItem>\n"
-      << indent << "  <DataItem Dimensions=\"" << join(array.dims) << "\" NumberType=\""
-      << (array.integer ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">" << h5_file << ":" << array.path
-      << "</DataItem>\n"
-      << indent << "</DataItem>\n";
-}
+// Builds the document and its views together, so that every DataItem names a view that is written.
+class SidecarBuilder {
+ public:
+  explicit SidecarBuilder(const XdmfDescription& d) : d_(d), views_file_(xdmf_views_path_for(d.h5_file_name).string()) {}
 
-std::size_t rows_of(const XdmfDescription& d, const std::string& path) {
-  const auto found = d.stored_rows.find(path);
-  if (found == d.stored_rows.end()) throw OutputError(d.h5_file_name + ": " + path + ": no stored row count for XDMF");
-  return found->second;
-}
-
-void particle_grid(std::ostringstream& out, const XdmfDescription& d, std::size_t frame) {
-  const std::string& h5 = d.h5_file_name;
-  const std::size_t n = d.particle_count;
-  const std::size_t m = d.vertex_count;
-  const std::string in = "        ";
-  out << "      <Grid Name=\"particles\" GridType=\"Uniform\">\n"
-      << "        <Time Value=\"" << number(d.frame_times[frame]) << "\"/>\n"
-      << "        <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << n << "\">\n"
-      << "          <DataItem Dimensions=\"" << d.topology_length
-      << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/particles/xdmf_topology</DataItem>\n"
-      << "        </Topology>\n"
-      << "        <Geometry GeometryType=\"XY\">\n";
-  hyperslab(out, h5, {"/frames/world_vertices", {rows_of(d, "/frames/world_vertices"), m, 2}}, {frame, 0, 0}, {1, m, 2}, {m, 2}, in + "  ");
-  out << "        </Geometry>\n"
-      << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Cell\">\n";
-  hyperslab(out, h5, {"/frames/velocity", {rows_of(d, "/frames/velocity"), n, 2}}, {frame, 0, 0}, {1, n, 2}, {n, 2}, in + "  ");
-  out << "        </Attribute>\n";
-  for (const char* scalar : {"angle", "angular_velocity"}) {
-    out << "        <Attribute Name=\"" << scalar << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
-    hyperslab(out, h5, {std::string("/frames/") + scalar, {rows_of(d, std::string("/frames/") + scalar), n}}, {frame, 0}, {1, n}, {n}, in + "  ");
-    out << "        </Attribute>\n";
+  // A plain DataItem naming the view `name` = the block start/count (stride 1) of `array`, of shape `result`.
+  void view(const std::string& name, const Hdf5Array& array, const std::vector<std::size_t>& start,
+            const std::vector<std::size_t>& count, const std::vector<std::size_t>& result, const std::string& indent) {
+    out_ << indent << "<DataItem Dimensions=\"" << join(result) << "\" NumberType=\"" << (array.integer ? "Int" : "Float")
+         << "\" Precision=\"8\" Format=\"HDF\">" << views_file_ << ":" << name << "</DataItem>\n";
+    sidecar_.views.push_back({name, array.path, array.dims, start, count, result, array.integer});
   }
-  out << "      </Grid>\n";
+
+  std::size_t rows_of(const std::string& path) const {
+    const auto found = d_.stored_rows.find(path);
+    if (found == d_.stored_rows.end()) throw OutputError(d_.h5_file_name + ": " + path + ": no stored row count for XDMF");
+    return found->second;
+  }
+
+  void particle_grid(std::size_t frame);
+  void fluid_grid(std::size_t frame);
+  XdmfSidecar build();
+
+ private:
+  const XdmfDescription& d_;
+  std::string views_file_;
+  std::ostringstream out_;
+  XdmfSidecar sidecar_;
+};
+
+void SidecarBuilder::particle_grid(std::size_t frame) {
+  const std::size_t n = d_.particle_count;
+  const std::size_t m = d_.vertex_count;
+  const std::string group = "/particles/" + std::to_string(frame) + "/";
+  const std::string in = "          ";
+  out_ << "      <Grid Name=\"particles\" GridType=\"Uniform\">\n"
+       << "        <Time Value=\"" << number(d_.frame_times[frame]) << "\"/>\n"
+       << "        <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << n << "\">\n"
+       << "          <DataItem Dimensions=\"" << d_.topology_length
+       << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << d_.h5_file_name
+       << ":/particles/xdmf_topology</DataItem>\n"
+       << "        </Topology>\n"
+       << "        <Geometry GeometryType=\"XY\">\n";
+  view(group + "world_vertices", {"/frames/world_vertices", {rows_of("/frames/world_vertices"), m, 2}}, {frame, 0, 0},
+       {1, m, 2}, {m, 2}, in);
+  out_ << "        </Geometry>\n"
+       << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Cell\">\n";
+  view(group + "velocity", {"/frames/velocity", {rows_of("/frames/velocity"), n, 2}}, {frame, 0, 0}, {1, n, 2}, {n, 2}, in);
+  out_ << "        </Attribute>\n";
+  for (const std::string scalar : {"angle", "angular_velocity"}) {
+    out_ << "        <Attribute Name=\"" << scalar << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+    view(group + scalar, {"/frames/" + scalar, {rows_of("/frames/" + scalar), n}}, {frame, 0}, {1, n}, {n}, in);
+    out_ << "        </Attribute>\n";
+  }
+  out_ << "      </Grid>\n";
 }
 
-void fluid_grid(std::ostringstream& out, const XdmfDescription& d, std::size_t frame) {
-  const std::string& h5 = d.h5_file_name;
-  const XdmfDescription::FluidFrameRef& f = d.fluid_frames[frame];
+void SidecarBuilder::fluid_grid(std::size_t frame) {
+  const XdmfDescription::FluidFrameRef& f = d_.fluid_frames[frame];
   const auto kp = static_cast<std::size_t>(f.vertex_count);
   const auto t = static_cast<std::size_t>(f.triangle_count);
-  const auto npt = static_cast<std::size_t>(d.nodes_per_triangle);
+  const auto npt = static_cast<std::size_t>(d_.nodes_per_triangle);
+  const auto node_offset = static_cast<std::size_t>(f.node_offset);
+  const std::string group = "/fluid/" + std::to_string(frame) + "/";
   const std::string in = "          ";
-  out << "      <Grid Name=\"fluid\" GridType=\"Uniform\">\n"
-      << "        <Time Value=\"" << number(d.frame_times[frame]) << "\"/>\n"
-      << "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << t << "\">\n";
-  hyperslab(out, h5, {"/fluid/mesh/triangles", {rows_of(d, "/fluid/mesh/triangles"), npt}, true},
-            {static_cast<std::size_t>(f.triangle_offset), 0}, {t, 3}, {t, 3}, in);
-  out << "        </Topology>\n"
-      << "        <Geometry GeometryType=\"XY\">\n";
-  hyperslab(out, h5, {"/fluid/nodes", {rows_of(d, "/fluid/nodes"), 2}}, {static_cast<std::size_t>(f.node_offset), 0},
-            {kp, 2}, {kp, 2}, in);
-  out << "        </Geometry>\n"
-      << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
-  hyperslab(out, h5, {"/fluid/velocity", {rows_of(d, "/fluid/velocity"), 2}}, {static_cast<std::size_t>(f.node_offset), 0},
-            {kp, 2}, {kp, 2}, in);
-  out << "        </Attribute>\n"
-      << "        <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-  hyperslab(out, h5, {"/fluid/pressure", {rows_of(d, "/fluid/pressure")}}, {static_cast<std::size_t>(f.pressure_offset)},
-            {kp}, {kp}, in);
-  out << "        </Attribute>\n"
-      << "      </Grid>\n";
+  out_ << "      <Grid Name=\"fluid\" GridType=\"Uniform\">\n"
+       << "        <Time Value=\"" << number(d_.frame_times[frame]) << "\"/>\n"
+       << "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << t << "\">\n";
+  view(group + "triangles", {"/fluid/mesh/triangles", {rows_of("/fluid/mesh/triangles"), npt}, true},
+       {static_cast<std::size_t>(f.triangle_offset), 0}, {t, 3}, {t, 3}, in);
+  out_ << "        </Topology>\n"
+       << "        <Geometry GeometryType=\"XY\">\n";
+  view(group + "nodes", {"/fluid/nodes", {rows_of("/fluid/nodes"), 2}}, {node_offset, 0}, {kp, 2}, {kp, 2}, in);
+  out_ << "        </Geometry>\n"
+       << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
+  view(group + "velocity", {"/fluid/velocity", {rows_of("/fluid/velocity"), 2}}, {node_offset, 0}, {kp, 2}, {kp, 2}, in);
+  out_ << "        </Attribute>\n"
+       << "        <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+  view(group + "pressure", {"/fluid/pressure", {rows_of("/fluid/pressure")}}, {static_cast<std::size_t>(f.pressure_offset)},
+       {kp}, {kp}, in);
+  out_ << "        </Attribute>\n"
+       << "      </Grid>\n";
+}
+
+XdmfSidecar SidecarBuilder::build() {
+  out_ << "<?xml version=\"1.0\" ?>\n"
+       << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+       << "<!-- Written by cosim-granular next to " << d_.h5_file_name << " and " << views_file_
+       << "; every array lives in those files (docs/output.md). -->\n"
+       << "<Xdmf Version=\"2.0\">\n"
+       << "  <Domain>\n";
+  const std::size_t frames = d_.frame_times.size();
+  if (d_.particle_count > 0 && d_.topology_length > 0) {
+    out_ << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t f = 0; f < frames; ++f) particle_grid(f);
+    out_ << "    </Grid>\n";
+  }
+  const std::size_t fluid_frames = std::min(frames, d_.fluid_frames.size());
+  if (fluid_frames > 0) {
+    out_ << "    <Grid Name=\"fluid\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t f = 0; f < fluid_frames; ++f) fluid_grid(f);
+    out_ << "    </Grid>\n";
+  }
+  out_ << "  </Domain>\n"
+       << "</Xdmf>\n";
+  sidecar_.document = out_.str();
+  return std::move(sidecar_);
 }
 
 }  // namespace
 
-std::string xdmf_document(const XdmfDescription& d) {
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\" ?>\n"
-      << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      << "<!-- Written by cosim-granular next to " << d.h5_file_name
-      << "; every array lives in that file (docs/output.md). -->\n"
-      << "<Xdmf Version=\"2.0\">\n"
-      << "  <Domain>\n";
-  const std::size_t frames = d.frame_times.size();
-  if (d.particle_count > 0 && d.topology_length > 0) {
-    out << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t f = 0; f < frames; ++f) particle_grid(out, d, f);
-    out << "    </Grid>\n";
-  }
-  const std::size_t fluid_frames = std::min(frames, d.fluid_frames.size());
-  if (fluid_frames > 0) {
-    out << "    <Grid Name=\"fluid\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t f = 0; f < fluid_frames; ++f) fluid_grid(out, d, f);
-    out << "    </Grid>\n";
-  }
-  out << "  </Domain>\n"
-      << "</Xdmf>\n";
-  return out.str();
-}
+XdmfSidecar xdmf_sidecar(const XdmfDescription& d) { return SidecarBuilder(d).build(); }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
   std::filesystem::path temporary = path;
@@ -163,6 +177,18 @@ std::filesystem::path xdmf_path_for(const std::filesystem::path& h5_path) {
   std::filesystem::path xmf = h5_path;
   xmf.replace_extension(".xmf");
   return xmf;
+}
+
+std::filesystem::path xdmf_views_path_for(const std::filesystem::path& h5_path) {
+  std::filesystem::path views = h5_path;
+  views.replace_extension(".xmf.h5");
+  return views;
+}
+
+void write_xdmf_files(const std::filesystem::path& h5_path, const XdmfDescription& description) {
+  const XdmfSidecar sidecar = xdmf_sidecar(description);
+  write_xdmf_views(xdmf_views_path_for(h5_path), description.h5_file_name, sidecar.views);
+  write_file_atomically(xdmf_path_for(h5_path), sidecar.document);
 }
 
 XdmfDescription xdmf_description_of(const std::filesystem::path& h5_path) {
@@ -205,10 +231,8 @@ XdmfDescription xdmf_description_of(const std::filesystem::path& h5_path) {
 }
 
 std::filesystem::path write_xdmf_sidecar(const std::filesystem::path& h5_path) {
-  const XdmfDescription d = xdmf_description_of(h5_path);
-  const std::filesystem::path xmf = xdmf_path_for(h5_path);
-  write_file_atomically(xmf, xdmf_document(d));
-  return xmf;
+  write_xdmf_files(h5_path, xdmf_description_of(h5_path));
+  return xdmf_path_for(h5_path);
 }
 
 }  // namespace cosim::output

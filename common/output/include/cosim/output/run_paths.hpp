@@ -57,8 +57,9 @@ FileIdentity file_identity(const std::filesystem::path& path);
 ///         its root attribute `format`, in a child process: foreign_file_guard.hpp).
 void check_run_paths(const RunPaths& paths, OverwritePolicy overwrite);
 
-/// Rule 2 for the sidecar xdmf_path_for(run_file) alone: nothing to check when it does not exist; otherwise it is
-/// replaced only with kOverwrite, and only when it is an XDMF file.
+/// Rule 2 for the sidecar xdmf_path_for(run_file) and its views file xdmf_views_path_for(run_file) alone: nothing
+/// to check for one that does not exist; otherwise it is replaced only with kOverwrite, and only when it is an XDMF
+/// file (respectively an HDF5 file).
 /// @throws OutputError naming the sidecar, its run file and what the existing file is.
 void check_sidecar_replaceable(const std::filesystem::path& run_file, OverwritePolicy overwrite);
 

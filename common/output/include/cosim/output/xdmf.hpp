@@ -1,7 +1,9 @@
 #pragma once
-// XDMF (v2) sidecars: <run>.xmf next to <run>.h5 so that ParaView ("Xdmf Reader") opens the particles as polygons
-// and the fluid mesh with its velocity and pressure, one grid per frame in a Temporal collection. The sidecar
-// holds no data of its own: every array is a reference (HyperSlab of one frame) into the HDF5 file.
+// XDMF (v2) sidecars: <run>.xmf next to <run>.h5 so that ParaView (its legacy "Xdmf Reader" and the Xdmf3 readers)
+// opens the particles as polygons and the fluid mesh with its velocity and pressure, one grid per frame in a
+// Temporal collection. The sidecar holds no data of its own. Every per-frame array is a plain DataItem naming one
+// whole dataset of the views file <run>.xmf.h5, and each of those is an HDF5 virtual dataset (VDS) mapping one frame's
+// block of a run-file dataset: ParaView's readers fail on HyperSlab DataItems (docs/output.md, "ParaView").
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -34,9 +36,36 @@ struct XdmfDescription {
   int nodes_per_triangle = 6;          // columns of /fluid/mesh/triangles
 };
 
-// The XDMF document (pure). The fluid grid is linear (Triangle over the P1 vertices, first three columns of the
-// triangles), so that P1 pressure and velocity at the vertices share it.
-std::string xdmf_document(const XdmfDescription& description);
+// One per-frame array of the sidecar: a virtual dataset `name` of the views file selecting the block
+// [start, start + count) (stride 1) of the run-file dataset `source`, of stored shape `source_dims`.
+struct XdmfView {
+  std::string name;                       // e.g. "/particles/3/world_vertices"
+  std::string source;                     // e.g. "/frames/world_vertices"
+  std::vector<std::size_t> source_dims;
+  std::vector<std::size_t> start, count;
+  std::vector<std::size_t> dims;          // the view's shape: count without the frame's unit dimension
+  bool integer = false;                   // int64, else float64
+};
+
+struct XdmfSidecar {
+  std::string document;                   // the .xmf text
+  std::vector<XdmfView> views;            // the datasets of the views file it names
+};
+
+// The XDMF document and the views it names (pure). The fluid grid is linear (Triangle over the P1 vertices, first
+// three columns of the triangles), so that P1 pressure and velocity at the vertices share it.
+XdmfSidecar xdmf_sidecar(const XdmfDescription& description);
+inline std::string xdmf_document(const XdmfDescription& description) { return xdmf_sidecar(description).document; }
+
+// Writes the views file atomically (a temporary file in the same folder, then rename(2)): one virtual dataset per
+// view, its source in `source_file` (a name relative to the views file's folder, which HDF5 resolves there). A
+// value whose source cannot be read is NaN (float) or -1 (int64), never a plausible number. Throws OutputError.
+void write_xdmf_views(const std::filesystem::path& views_path, const std::string& source_file,
+                      const std::vector<XdmfView>& views);
+
+// Writes the views file, then the .xmf (each atomically) of the run file at h5_path: a reader never finds an .xmf
+// naming a view the views file lacks. Throws OutputError.
+void write_xdmf_files(const std::filesystem::path& h5_path, const XdmfDescription& description);
 
 // Writes text to path atomically: a temporary file in the same folder, then rename(2). Throws OutputError.
 void write_file_atomically(const std::filesystem::path& path, std::string_view text);
@@ -45,11 +74,14 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
 // reference. Reads only. @throws OutputError for a file that is not a run file (docs/output.md's contract).
 XdmfDescription xdmf_description_of(const std::filesystem::path& h5_path);
 
-// Reads a run file and (re)writes its sidecar <run>.xmf, e.g. for a file left by a killed run.
+// Reads a run file and (re)writes its sidecar <run>.xmf and views file <run>.xmf.h5, e.g. for a file left by a
+// killed run.
 // Returns the sidecar path.
 std::filesystem::path write_xdmf_sidecar(const std::filesystem::path& h5_path);
 
 // <dir>/<stem>.xmf for <dir>/<stem>.h5.
 std::filesystem::path xdmf_path_for(const std::filesystem::path& h5_path);
+// <dir>/<stem>.xmf.h5 for <dir>/<stem>.h5: the views file of the sidecar.
+std::filesystem::path xdmf_views_path_for(const std::filesystem::path& h5_path);
 
 }  // namespace cosim::output
