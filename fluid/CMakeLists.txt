@@ -40,7 +40,7 @@ target_compile_definitions(cosim_fluid PRIVATE EIGEN_DONT_PARALLELIZE)
 
 # The `fluid` executable: a thin CLI11 dispatcher over sub-commands (bench here; run and serve are registered
 # in app/run_command.* and app/serve.*).
-add_executable(fluid app/main.cpp app/bench_command.cpp)
+add_executable(fluid app/main.cpp app/bench_command.cpp app/bench_verdict.cpp)
 target_link_libraries(fluid PRIVATE cosim::fluid cosim::output CLI11::CLI11 nlohmann_json::nlohmann_json cosim::version cosim::options)
 # Sub-command registrations (one line each): target_sources(fluid PRIVATE app/<file>.cpp)
 target_sources(fluid PRIVATE app/serve.cpp)  # `fluid serve`

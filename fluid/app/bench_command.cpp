@@ -1,4 +1,5 @@
 #include "bench_command.hpp"
+#include "bench_verdict.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -36,12 +37,26 @@ void print_table(const BenchmarkResult& r) {
   std::printf("\n  seconds: mesh %.3f  assemble %.3f  factor %.3f  solve %.3f  total %.3f\n", r.seconds.mesh,
               r.seconds.assemble, r.seconds.factor, r.seconds.solve, r.seconds.total);
   for (const std::string& note : r.notes) std::printf("  %s\n", note.c_str());
+  const std::vector<Verdict> checked = verdicts(r);
+  if (checked.empty()) return;
+  std::printf("\n");
+  int passed = 0;
+  for (const Verdict& v : checked) {
+    std::printf("  %s\n", verdict_line(v).c_str());
+    passed += v.pass() ? 1 : 0;
+  }
+  std::printf("  %s: %d of %zu inside the 1996 bands\n", passed == static_cast<int>(checked.size()) ? "PASS" : "FAIL",
+              passed, checked.size());
 }
 
 nlohmann::json to_json(const BenchmarkResult& r) {
   nlohmann::json quantities = nlohmann::json::object();
   for (const BenchmarkQuantity& q : r.quantities) {
     quantities[q.name] = {{"value", q.value}, {"reference", q.reference}, {"rel_error", q.relative_error()}};
+  }
+  for (const Verdict& v : verdicts(r)) {
+    quantities[v.quantity]["band"] = {v.band.lower, v.band.upper};
+    quantities[v.quantity]["pass"] = v.pass();
   }
   nlohmann::json j = {{"bench", r.bench},
                       {"level", r.level},

@@ -1,6 +1,7 @@
 """The command lines of every program: one release version, a bad --log-level reported as bad input (exit 2),
-`fluid bench --out` refusing, then with --force replacing, an existing file, and the "continue with" command
-printed on SIGINT repeating the --set overrides."""
+`fluid bench --out` refusing, then with --force replacing, an existing file, `fluid bench`'s verdicts against the
+1996 DFG bands, and the "continue with" command printed on SIGINT repeating the --set overrides."""
+import json
 import os
 import subprocess
 from pathlib import Path
@@ -81,3 +82,27 @@ def test_following_the_continue_hint_after_sigint_keeps_the_overrides(bin_dir, t
     assert "differs" not in following.stderr
     resolved = cosim.open_run(tmp_path / "b.h5").scenario
     assert resolved["material"]["friction"] == 0.25 and resolved["time"]["end"] == 0.5
+
+
+DFG_2D1_BANDS = {"cd": [5.57, 5.59], "cl": [0.0104, 0.0110], "dp": [0.1172, 0.1176]}  # Schäfer & Turek (1996)
+
+
+def test_fluid_bench_gives_a_verdict_against_each_1996_band(bin_dir):
+    """dfg-2d1 at level 0: each of c_D, c_L, Δp carries the 1996 band and PASS exactly when its value is inside it,
+    the boundary-integral values (for comparison only) carry none, and the table prints one line per band and the
+    count inside."""
+    done = run(bin_dir, "fluid", "bench", "dfg-2d1", "--level", "0", "--json")
+    assert done.returncode == 0, done.stderr
+    quantities = json.loads(done.stdout)["quantities"]
+    for name, band in DFG_2D1_BANDS.items():
+        q = quantities[name]
+        assert q["band"] == band, name
+        assert q["pass"] == (band[0] <= q["value"] <= band[1]), (name, q)
+    assert "band" not in quantities["cd_boundary_integral"] and "pass" not in quantities["cl_boundary_integral"]
+    table = run(bin_dir, "fluid", "bench", "dfg-2d1", "--level", "0")
+    assert table.returncode == 0, table.stderr
+    lines = [line.split() for line in table.stdout.splitlines() if line.strip().startswith(("PASS", "FAIL"))]
+    passed = sum(quantities[name]["pass"] for name in DFG_2D1_BANDS)
+    expected = [["PASS" if quantities[name]["pass"] else "FAIL", name] for name in DFG_2D1_BANDS]
+    assert [line[:2] for line in lines[:-1]] == expected, table.stdout
+    assert lines[-1][:3] == ["PASS:" if passed == 3 else "FAIL:", str(passed), "of"], table.stdout
