@@ -14,6 +14,7 @@
 #include "cosim/dem/from_scenario.hpp"
 #include "cosim/dem/recording.hpp"
 #include "cosim/output/checkpoint_file.hpp"
+#include "cosim/output/logging.hpp"
 #include "cosim/dem/simulation.hpp"
 #include "cosim/dem/simulation_state.hpp"
 #include "cosim/scenario/loader.hpp"
@@ -233,6 +234,8 @@ void register_serve_command(CLI::App& app, int& exit_code) {
   serve->add_option("--curve-secret", options->wire.curve_secret, "this solver's CURVE key (NAME.key_secret)");
   serve->add_option("--curve-allow", options->wire.curve_allow, "a coupler's public key (NAME.key) or a folder of them");
   serve->callback([options, &exit_code] {
+    // Warnings (a chattering contact) go to stderr as `[dem] [warning] ...`, as in `dem run`; stdout stays unused.
+    output::setup_logging("dem", spdlog::level::info);
     DemServer server;
     wire::ServeOptions serve_options = options->wire;
     serve_options.parent_pid = options->parent_pid;

@@ -81,5 +81,26 @@ INSTANTIATE_TEST_SUITE_P(HeldAndExtrapolatedLoads, CoupledEnergy,
                          ::testing::Values(std::make_tuple(std::string("hold"), 1.0),
                                            std::make_tuple(std::string("extrapolate"), 2.0)));
 
+// Three 4 mm squares stacked on the floor at the step that makes their floor contact chatter (docs/dem.md: a
+// period-2 oscillation of the floor force, which `dem run` warns of once): `dem serve` warns of it once too, here in
+// a dry `coupler run`, which writes the DEM's ten budget columns.
+TEST(CoupledChattering, AChatteringStackIsWarnedOfOnceInACoupledRun) {
+  TempFolder dir("coupled-chattering");
+  std::ostringstream s;
+  s << "time: {end: 0.1, dt: 8.88577e-5}\nbox: {width: 0.02, height: 0.05}\ngravity: [0.0, -9.81]\n"
+       "material: {density: 5000, young: 1.0e6, damping: 1.5, friction: 0.3}\nparticles: {list: [\n";
+  for (const double y : {0.002, 0.006, 0.010})
+    s << "  {vertices: [[-0.002,-0.002],[0.002,-0.002],[0.002,0.002],[-0.002,0.002]], position: [0.01, " << y << "]},\n";
+  s << "]}\noutput: {interval: 1.0e-3, xdmf: false}\ncoupling: {dem_executable: " << binary("dem").string() << "}\n";
+  const auto scenario = dir.write("stack.yaml", s.str());
+  const auto r = run_coupler({"run", scenario.string(), "--out", (dir.path() / "run.h5").string()}, dir);
+  ASSERT_EQ(r.status.describe(), "exit status 0") << r.err;
+  const auto first = r.err.find("contact chattering: the normal force between the floor and particle 0");
+  EXPECT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("contact chattering", first + 1), std::string::npos) << r.err;  // once
+  const output::RunFileReader reader(dir.path() / "run.h5");
+  EXPECT_EQ(reader.series("energy").size(), 10 * reader.series_rows());
+}
+
 }  // namespace
 }  // namespace cosim::coupler::testing
