@@ -44,6 +44,7 @@ add_executable(fluid app/main.cpp app/bench_command.cpp app/bench_verdict.cpp)
 target_link_libraries(fluid PRIVATE cosim::fluid cosim::output CLI11::CLI11 nlohmann_json::nlohmann_json cosim::version cosim::options)
 # Sub-command registrations (one line each): target_sources(fluid PRIVATE app/<file>.cpp)
 target_sources(fluid PRIVATE app/serve.cpp)  # `fluid serve`
+target_sources(fluid PRIVATE app/core_placement.cpp)  # the cores (holes) leave a pore space: serve and run
 target_link_libraries(fluid PRIVATE cosim::wire cosim::scenario)
 
 # The moving-domain solver: PoreFlow, its field transfer, and `fluid run`.

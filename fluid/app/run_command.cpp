@@ -13,6 +13,7 @@
 // vertices (not shifted to the centroid). In the run file, /frames hold the holes (centroid, angle, velocities)
 // with zero mass; /series/com is the mean hole centroid and the energies are zero (the holes are prescribed).
 #include "run_command.hpp"
+#include "core_placement.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -190,7 +191,10 @@ int run(const RunArguments& args) {
   std::unique_ptr<PoreFlow> flow;
   const auto mesh_start = Clock::now();
   try {
-    flow = std::make_unique<PoreFlow>(config_from(s), poses_at(s, 0));
+    const PoreFlowConfig config = config_from(s);
+    if (const auto problem = core_placement_problem(config.cores, poses_at(s, 0), config.width, config.height, "hole"))
+      throw std::invalid_argument(*problem + " at t = 0");
+    flow = std::make_unique<PoreFlow>(config, poses_at(s, 0));
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "fluid: %s: holes: %s\n", args.scenario_file.c_str(), e.what());
     return kExitBadInput;
@@ -236,6 +240,10 @@ int run(const RunArguments& args) {
     for (n = 1; n <= steps; ++n) {
       const double t = static_cast<double>(n) * dt;
       const std::vector<RigidPose> poses = poses_at(s, t);
+      // Holes that reach a wall or each other cannot be meshed at any dt: say so rather than "reduce dt".
+      if (const auto problem = core_placement_problem(flow->config().cores, poses, s.box.width, s.box.height, "hole"))
+        throw std::invalid_argument(args.scenario_file + ": holes: their motion leaves no pore space to mesh: " +
+                                    *problem);
       std::vector<Eigen::Vector2d> v;
       std::vector<double> w;
       for (const auto& h : s.holes) {

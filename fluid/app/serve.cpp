@@ -11,6 +11,7 @@
 //   CheckpointRequest -> write PoreFlow::snapshot() into the group /fluid of the coupled checkpoint file
 //                   (fluid::write_state), or restore it from there (after the Setup of a restart)
 #include "serve.hpp"
+#include "core_placement.hpp"
 
 #include "cosim/fluid/flow_energy.hpp"
 #include "cosim/fluid/pore_flow.hpp"
@@ -106,6 +107,8 @@ class PoreFlowServer final : public wire::SolverBackend {
     config_.cores.clear();
     for (const auto& p : setup.particles) config_.cores.push_back(p.outline);
     check_setup_cost(config_);
+    if (const auto problem = core_placement_problem(config_.cores, poses_of(setup.initial), config_.width, config_.height))
+      throw wire::InvalidRequest("Setup: the cores leave no pore space to mesh: " + *problem);
     flow_ = std::make_unique<PoreFlow>(config_, poses_of(setup.initial));
     remeshes_ = flow_->remesh_count();
     return {static_cast<std::uint64_t>(flow_->space().vertex_count()),
@@ -133,6 +136,13 @@ class PoreFlowServer final : public wire::SolverBackend {
     if (request.substeps != 1)
       throw wire::InvalidRequest("StepRequest of " + std::to_string(request.substeps) +
                                  " substeps: the fluid takes one step of dt per request (substeps 1)");
+    // Cores that overlap or leave the box cannot be meshed at any dt: say so (before anything changes) rather
+    // than "a fresh mesh inverts; reduce dt".
+    const auto poses = poses_of(request.states);
+    if (const auto problem = core_placement_problem(config_.cores, poses, config_.width, config_.height))
+      throw wire::InvalidRequest("StepRequest for step " + std::to_string(request.step) + " (t = " +
+                                 std::to_string(request.time + request.dt) + " s): the cores leave no pore space to mesh: " +
+                                 *problem);
     // The implicit scheme's snapshot/restore is the fluid's work (the restore re-factors the mesh extension):
     // reported in `compute`, not left to the coupler's `messaging`.
     const auto keep_start = std::chrono::steady_clock::now();
@@ -148,7 +158,6 @@ class PoreFlowServer final : public wire::SolverBackend {
     }
     last_step_ = request.step;
     const double keep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - keep_start).count();
-    const auto poses = poses_of(request.states);
     const auto result = flow_->advance(request.dt, poses, velocities, angular, walls_from(request.walls));
     if (!result.converged)
       throw std::runtime_error("the Navier-Stokes step did not converge in " +

@@ -22,7 +22,12 @@ add_dependencies(test_reliability_full_disk dem coupler)
 # in the temporary folder. Its own executable: the test process becomes a child subreaper.
 cosim_add_test(NAME test_reliability_solver_lifetime SOURCES test_solver_lifetime.cpp LIBS cosim::output
   LABELS system TIMEOUT 120)
-add_dependencies(test_reliability_solver_lifetime dem fluid coupler)
+add_dependencies(test_reliability_solver_lifetime dem fluid coupler drag_fluid)
 # A run too long to finish (a time step the DEM chooses far too small, too many frames) is refused up front by name.
 cosim_add_test(NAME test_reliability_run_length SOURCES test_run_length.cpp LIBS cosim::output LABELS system TIMEOUT 120)
 add_dependencies(test_reliability_run_length dem coupler)
+# Holes that overlap, reach past a wall or touch one are named by `fluid run`, at t = 0 and when their motion takes
+# them there, instead of the mesher's or the solver's symptom.
+cosim_add_test(NAME test_reliability_fluid_geometry SOURCES test_fluid_geometry.cpp LIBS cosim::output LABELS system
+  TIMEOUT 120)
+add_dependencies(test_reliability_fluid_geometry fluid)

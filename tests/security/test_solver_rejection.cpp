@@ -262,6 +262,13 @@ TEST(SolverRejection, FluidServeRejectsEveryBadMessageUnappliedAndGivesTheSameNe
     auto many = fluid_step(1);
     many.substeps = 4000000000u;  // the fluid takes one step per request; the step count must not jump
     expect_rejected(fluid, wire::encode(many), {"StepRequest of 4000000000 substeps"}, "substeps");
+    auto through_wall = fluid_step(1);  // the 8 mm core's right edge at x = 22.5 mm, past the wall at 20 mm
+    through_wall.states[0].position = Eigen::Vector2d(0.0185, 0.01);
+    through_wall.states[0].angle = 0.0;
+    expect_rejected(fluid, wire::encode(through_wall),
+                    {"StepRequest for step 1 (t = 0.001000 s): the cores leave no pore space to mesh: core 0 reaches "
+                     "past the right wall (x = 0.02 m): its vertex 1 is at (0.0225, 0.006) m"},
+                    "core through a wall");
     expect_rejected(fluid, wire::encode(fluid_setup()), {"Setup", "a second Setup"}, "second Setup");
     expect_rejected(fluid, wire::encode(fluid_step(2)), {"for step 2, expected step 1"}, "wrong step");
   });
@@ -294,6 +301,50 @@ TEST(SolverRejection, FluidServeRefusesASetupTooCostlyToMeshBeforeMeshingIt) {
   }
   expect_rejected(fluid, wire::encode(many), {"Setup: core 0 has 2000 vertices, more than the 64"}, "vertices");
   EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);  // refused, not meshed
+  fluid.send(wire::ErrorReport{"done", true, 0});
+  EXPECT_EQ(fluid.wait().describe(), "exit status 1");
+}
+
+// Cores that leave no pore space are refused at once, naming the cores and where, instead of being given to the
+// mesher: two 4 mm squares that overlap (crossing edges at (8, 9) mm), an 8 mm square 1e-9 m from the left wall (under
+// the 2e-8 m = 1e-6 of the 2 cm box the fluid resolves), one 1 mm past the floor. Before: "generate_mesh: edge 1 of
+// hole 1 crosses another input edge", minutes of refinement into the 1e-9 m gap, "hole 0 is not strictly inside
+// the outer polygon". A good Setup is accepted after them.
+TEST(SolverRejection, FluidServeNamesCoresThatOverlapOrTouchAWallInsteadOfMeshingThem) {
+  Folder dir("fluid-geometry");
+  RawCoupler fluid("fluid", dir.path(), {});
+  fluid.send(wire::Hello{"fluid", kFluidScenario, "one-core.yaml"});
+  EXPECT_EQ(fluid.receive_as<wire::Handshake>().kind, wire::SolverKind::fluid);
+  const auto start = std::chrono::steady_clock::now();
+  wire::Setup overlap = fluid_setup();
+  const double h = 0.002;
+  overlap.particles[0].outline = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+  overlap.particles.push_back(overlap.particles[0]);
+  overlap.particles[1].id = 1;
+  overlap.initial[0].position = Eigen::Vector2d(0.006, 0.01);
+  overlap.initial.push_back(overlap.initial[0]);
+  overlap.initial[1].id = 1;
+  overlap.initial[1].position = Eigen::Vector2d(0.009, 0.011);
+  expect_rejected(fluid, wire::encode(overlap),
+                  {"Setup: the cores leave no pore space to mesh: cores 0 and 1 overlap: edge 1 of core 0 crosses edge "
+                   "0 of core 1 at (0.008, 0.009) m"},
+                  "overlapping cores");
+  wire::Setup touching = fluid_setup();
+  touching.initial[0].position = Eigen::Vector2d(0.004 + 1e-9, 0.01);
+  expect_rejected(fluid, wire::encode(touching),
+                  {"Setup: the cores leave no pore space to mesh: core 0 touches the left wall (x = 0): its vertex 0 is "
+                   "at (1e-09, 0.006) m, 1e-09 m from it (a gap under 2e-08 m, 1e-06 of the box's larger side, is not "
+                   "meshed)"},
+                  "a core touching a wall");
+  wire::Setup below = fluid_setup();
+  below.initial[0].position = Eigen::Vector2d(0.01, 0.003);
+  expect_rejected(fluid, wire::encode(below),
+                  {"Setup: the cores leave no pore space to mesh: core 0 reaches past the floor (y = 0): its vertex 0 is "
+                   "at (0.006, -0.001) m"},
+                  "a core below the floor");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);  // refused, not meshed
+  fluid.send(fluid_setup());
+  EXPECT_GT(fluid.receive_as<wire::Ready>(60s).mesh_triangles, 0u);
   fluid.send(wire::ErrorReport{"done", true, 0});
   EXPECT_EQ(fluid.wait().describe(), "exit status 1");
 }
