@@ -1,6 +1,7 @@
 #include "bench_command.hpp"
 #include "bench_verdict.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cosim/fluid/benchmarks.hpp"
+#include "cosim/output/progress.hpp"
 #include "cosim/output/run_file.hpp"
 
 namespace cosim::fluid::app {
@@ -150,9 +152,22 @@ void run(const BenchArguments& args) {
       writer->write(solver, holes);
     };
   }
+  // Unsteady cases take minutes to an hour: a progress line on stderr (stdout stays the table or the JSON). One
+  // step costs at least a factorization or a solve, so the clock is read after every step.
+  std::unique_ptr<output::ProgressReporter> progress;
+  std::int64_t steps = 0;
+  double reached = 0;
+  output::ProgressOptions every_step;
+  every_step.check_every = 1;
+  options.progress = [&](double time, double end_time) {
+    if (!progress) progress = std::make_unique<output::ProgressReporter>(end_time, every_step);
+    progress->update(time, ++steps);
+    reached = time;
+  };
   BenchmarkResult result;
   try {
     result = run_benchmark(args.name, options);
+    if (progress) progress->finish(reached, steps);
   } catch (const FlowBlowUp&) {
     if (writer) writer->close();  // the frames observed before the blow-up stay readable
     throw;                        // main: "fluid: error: <bench>: step N: ... flow blow-up at t = ...", exit 1

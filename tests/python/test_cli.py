@@ -1,8 +1,9 @@
 """The command lines of every program: one release version, a bad --log-level reported as bad input (exit 2),
 `fluid bench --out` refusing, then with --force replacing, an existing file, `fluid bench`'s verdicts against the
-1996 DFG bands, and the "continue with" command printed on SIGINT repeating the --set overrides."""
+1996 DFG bands and its progress line, and the "continue with" command printed on SIGINT repeating the --set overrides."""
 import json
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -106,3 +107,14 @@ def test_fluid_bench_gives_a_verdict_against_each_1996_band(bin_dir):
     expected = [["PASS" if quantities[name]["pass"] else "FAIL", name] for name in DFG_2D1_BANDS]
     assert [line[:2] for line in lines[:-1]] == expected, table.stdout
     assert lines[-1][:3] == ["PASS:" if passed == 3 else "FAIL:", str(passed), "of"], table.stdout
+
+
+def test_fluid_bench_shows_its_progress_on_stderr_up_to_the_end_time(bin_dir):
+    """An unsteady case (dfg-2d3 at level 0, three steps of 0.01 s) prints a progress line on stderr whose last one
+    is at the end time, 100 %; stdout stays the one JSON object."""
+    done = run(bin_dir, "fluid", "bench", "dfg-2d3", "--level", "0", "--end-time", "0.03", "--dt", "0.01", "--json")
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["time_steps"] == 3
+    lines = [line for line in done.stderr.splitlines() if line.startswith("t = ")]
+    last = re.match(r"t = ([0-9.]+) s / ([0-9.]+) s \(100\.0 %\)", lines[-1] if lines else "")
+    assert last and float(last[1]) == float(last[2]) == 0.03, done.stderr

@@ -177,8 +177,9 @@ struct UnsteadyRun {
   std::vector<double> t, cd, cl, dp;
 };
 
+// Advances to end_time in steps of dt; run_end_time is the whole run's end (for options.progress).
 UnsteadyRun run_unsteady(DfgSetup& dfg, BenchmarkResult& result, const BenchmarkOptions& options,
-                         double end_time, double dt) {
+                         double end_time, double dt, double run_end_time) {
   UnsteadyRun run;
   int steps = 0;
   while (dfg.solver.time() < end_time - 1e-12) {
@@ -190,6 +191,7 @@ UnsteadyRun run_unsteady(DfgSetup& dfg, BenchmarkResult& result, const Benchmark
     }
     ++steps;
     const double t = dfg.solver.time();
+    if (options.progress) options.progress(t, run_end_time);
     const Coefficients c = coefficients(dfg.solver, 1.0);  // Ū = 1 for 2D-2 and 2D-3 (U_max = 1.5)
     run.t.push_back(t);
     run.cd.push_back(c.cd);
@@ -215,8 +217,8 @@ BenchmarkResult run_dfg_2d2(const BenchmarkOptions& options) {
   const double end_time = options.end_time > 0 ? options.end_time : 8.0;
   const double dt = options.time_step > 0 ? options.time_step : 0.005;
   const double spin_up_end = std::max(0.0, end_time - 4.0);
-  if (spin_up_end > 0) run_unsteady(dfg, result, options, spin_up_end, 4 * dt);
-  const UnsteadyRun run = run_unsteady(dfg, result, options, end_time, dt);
+  if (spin_up_end > 0) run_unsteady(dfg, result, options, spin_up_end, 4 * dt, end_time);
+  const UnsteadyRun run = run_unsteady(dfg, result, options, end_time, dt, end_time);
   // Local maxima of c_L.
   std::vector<Peak> lift_peaks;
   for (std::size_t i = 1; i + 1 < run.cl.size(); ++i) {
@@ -257,7 +259,7 @@ BenchmarkResult run_dfg_2d3(const BenchmarkOptions& options) {
   result.seconds.mesh = dfg.mesh_seconds;
   const double end_time = options.end_time > 0 ? options.end_time : 8.0;
   const double dt = options.time_step > 0 ? options.time_step : 0.01;
-  const UnsteadyRun run = run_unsteady(dfg, result, options, end_time, dt);
+  const UnsteadyRun run = run_unsteady(dfg, result, options, end_time, dt, end_time);
   std::size_t i_cd = 0, i_cl = 0;
   for (std::size_t i = 0; i < run.t.size(); ++i) {
     if (run.cd[i] > run.cd[i_cd]) i_cd = i;

@@ -56,6 +56,8 @@ struct BenchmarkOptions {
   double time_step = -1;                 ///< unsteady cases: override Δt (s); −1: the benchmark's
   FrameObserver observer;
   int frame_every = 10;                  ///< unsteady cases: observer every this many steps
+  /// Unsteady cases: called after every time step with the time reached and the run's end time (s). May be empty.
+  std::function<void(double time, double end_time)> progress;
 };
 
 std::vector<std::string> benchmark_names();
