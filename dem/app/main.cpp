@@ -4,7 +4,7 @@
 //   dem prepare scenarios/prepared/wide.yaml       # generate and settle a packing (Sec. 5.1)
 //   dem serve ipc:///tmp/dem.sock                  # solver process of the coupler (serve.cpp)
 //   dem check scenarios/default.yaml               # validate a scenario, print it resolved
-//   dem sidecar run.h5                             # (re)write run.xmf, the XDMF sidecar for ParaView
+//   dem sidecar run.h5                             # (re)write run.xmf and run.xmf.h5, the XDMF sidecar for ParaView
 //
 // This file only parses the command line; the commands live in the cosim::dem library (commands.hpp).
 #include "cosim/dem/commands.hpp"

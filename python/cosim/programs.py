@@ -100,9 +100,9 @@ def run(scenario, out, *, program: str | None = None, bin_dir=None, force: bool 
 
 
 def sidecar(run_file, *, bin_dir=None, force: bool = False) -> Path:
-    """(Re)writes the XDMF sidecar RUN.xmf of the run file RUN.h5 with `dem sidecar` (for ParaView; e.g. for a run
-    with output.xdmf: false). An existing sidecar is replaced only with `force`. Raises RunError naming the
-    problem; returns the sidecar's path."""
+    """(Re)writes the XDMF sidecar RUN.xmf and its views file RUN.xmf.h5 of the run file RUN.h5 with `dem sidecar`
+    (for ParaView; e.g. for a run with output.xdmf: false). An existing sidecar is replaced only with `force`. Raises
+    RunError naming the problem; returns the sidecar's (.xmf) path."""
     command = [str(program_path("dem", bin_dir)), "sidecar", str(run_file), *(["--force"] if force else [])]
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
