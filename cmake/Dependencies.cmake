@@ -26,3 +26,23 @@ endif()
 if(COSIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED CONFIG)     # benchmark::benchmark
 endif()
+
+# PETSc (Debian's petsc-dev: PETSc 3.18 with MUMPS and hypre, over Open MPI) for the fluid's distributed linear
+# solves (docs/fluid.md, "Distributed linear solves"). Optional: without it the fluid is serial (UMFPACK) and
+# choosing a PETSc linear solver is an error that says so.
+set(COSIM_WITH_PETSC AUTO CACHE STRING "Build the PETSc linear solvers: AUTO (if found), ON (required) or OFF")
+set_property(CACHE COSIM_WITH_PETSC PROPERTY STRINGS AUTO ON OFF)
+set(COSIM_HAVE_PETSC OFF)
+if(NOT COSIM_WITH_PETSC STREQUAL "OFF")
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(PETSc IMPORTED_TARGET PETSc)   # PkgConfig::PETSc
+  endif()
+  find_package(MPI COMPONENTS C)                     # MPI::MPI_C, MPIEXEC_EXECUTABLE (the tests' launcher)
+  if(PETSc_FOUND AND MPI_C_FOUND)
+    set(COSIM_HAVE_PETSC ON)
+  elseif(COSIM_WITH_PETSC STREQUAL "ON")
+    message(FATAL_ERROR "COSIM_WITH_PETSC=ON but PETSc (pkg-config PETSc) or MPI was not found: install petsc-dev")
+  endif()
+endif()
+message(STATUS "cosim: PETSc linear solvers ${COSIM_HAVE_PETSC} (COSIM_WITH_PETSC=${COSIM_WITH_PETSC})")

@@ -9,6 +9,7 @@ add_library(cosim_fluid
   src/taylor_hood_space.cpp
   src/sparse_lu.cpp
   src/reusing_linear_solver.cpp
+  src/distributed_linear_algebra.cpp
   src/system_pattern.cpp
   src/element_coloring.cpp
   src/threads.cpp
@@ -34,6 +35,14 @@ target_include_directories(cosim_fluid PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(cosim_fluid
   PUBLIC cosim::fluid_mesh Eigen3::Eigen
   PRIVATE SuiteSparse::UMFPACK cosim::options OpenMP::OpenMP_CXX)
+# The distributed linear solves (petsc_system_solver.hpp), or their stand-in that says the build has none.
+if(COSIM_HAVE_PETSC)
+  target_sources(cosim_fluid PRIVATE src/petsc_system_solver.cpp)
+  target_link_libraries(cosim_fluid PRIVATE PkgConfig::PETSc MPI::MPI_C)
+  target_compile_definitions(cosim_fluid PRIVATE COSIM_HAVE_PETSC=1)
+else()
+  target_sources(cosim_fluid PRIVATE src/petsc_system_solver_absent.cpp)
+endif()
 # OpenMP is for our own loops (system_assembly.cpp: bit-identical for any thread count); Eigen's own
 # OpenMP-parallel products would split sums by thread count.
 target_compile_definitions(cosim_fluid PRIVATE EIGEN_DONT_PARALLELIZE)

@@ -13,6 +13,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-dev llvm libomp-dev
+  petsc-dev openmpi-bin
   python3-h5py python3-matplotlib python3-numpy python3-yaml python3-pytest python3-setuptools python3-pip
   paraview python3-paraview
 )

@@ -11,6 +11,7 @@
 
 #include "constraints.hpp"
 #include "cosim/fluid/field_evaluation.hpp"
+#include "petsc_system_solver.hpp"
 #include "reusing_linear_solver.hpp"
 #include "surface_forces_internal.hpp"
 #include "system_assembly.hpp"
@@ -88,6 +89,7 @@ struct NavierStokesSolver::Impl {
   SystemPattern pattern;
   BoundaryRows boundary;                              // the residual rows the forces read (fixed topology)
   std::unique_ptr<ReusingLinearSolver> linear_solver;
+  std::unique_ptr<PetscSystemSolver> distributed_solver;  // instead of linear_solver for the Petsc* kinds
   double factored_time_coefficient = 0;               // a0/Δt of the matrix last factored (reuse policy)
   std::vector<double> values, residual, rhs, delta;
   std::vector<double> x;                              // current state (global dofs)
@@ -106,6 +108,10 @@ struct NavierStokesSolver::Impl {
     pattern = build_system_pattern(space, constraints.constrained);
     boundary = boundary_rows(space, pattern.blocks);
     linear_solver = std::make_unique<ReusingLinearSolver>(pattern.size, pattern.col_start, pattern.row_index, options.reuse);
+    if (options.linear_solver != LinearSolverKind::Umfpack)
+      distributed_solver = std::make_unique<PetscSystemSolver>(pattern.size, pattern.col_start, pattern.row_index,
+                                                               2 * space.p2_node_count(), options.linear_solver,
+                                                               options.iterative_relative_tolerance);
     x.assign(static_cast<std::size_t>(space.dof_count()), 0.0);
     apply_dirichlet_values(space, constraints, problem.boundary_conditions, t, x);
   }
@@ -176,7 +182,8 @@ struct NavierStokesSolver::Impl {
       if (std::abs(a - factored_time_coefficient) > options.reuse.max_time_coefficient_change * std::abs(a))
         linear_solver->invalidate();
       delta.assign(residual.size(), 0.0);
-      const LinearSolveReport linear = linear_solver->solve(values, rhs, delta);
+      const LinearSolveReport linear = distributed_solver ? distributed_solver->solve(values, rhs, delta)
+                                                          : linear_solver->solve(values, rhs, delta);
       if (linear.factored) {
         factored_time_coefficient = a;
         ++report.factorizations;

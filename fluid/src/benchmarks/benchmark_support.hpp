@@ -16,6 +16,7 @@ inline double seconds_since(Clock::time_point start) {
 
 inline void add_step(BenchmarkResult& result, const StepReport& step) {
   result.newton_iterations += step.newton_iterations;
+  result.krylov_iterations += step.krylov_iterations;
   result.seconds.assemble += step.seconds.assemble;
   result.seconds.factor += step.seconds.factor;
   result.seconds.solve += step.seconds.solve;

@@ -98,12 +98,13 @@ struct DfgSetup {
   double mesh_seconds;
 };
 
-DfgSetup make_dfg(int level, std::function<double(double)> u_max_of_t, Linearization linearization) {
+DfgSetup make_dfg(int level, std::function<double(double)> u_max_of_t, const BenchmarkOptions& bench) {
   const auto start = Clock::now();
   TaylorHoodSpace space(dfg_mesh(level), {CircularBoundary{kCylinder, kCentre, 0.5 * kDiameter}});
   const double mesh_seconds = seconds_since(start);
   SolverOptions options;
-  options.linearization = linearization;
+  options.linearization = bench.linearization;
+  options.linear_solver = bench.linear_solver;
   return {NavierStokesSolver(std::move(space), dfg_problem(std::move(u_max_of_t)), options), mesh_seconds};
 }
 
@@ -136,7 +137,9 @@ BenchmarkResult run_dfg_2d1(const BenchmarkOptions& options) {
   const int level = bench_support::level_or(options, 2, 0, 4, "dfg-2d1");
   const auto start = Clock::now();
   const double u_max = 0.3, u_mean = 2 * u_max / 3;
-  DfgSetup dfg = make_dfg(level, [u_max](double) { return u_max; }, Linearization::Newton);
+  BenchmarkOptions steady = options;
+  steady.linearization = Linearization::Newton;  // a steady solve
+  DfgSetup dfg = make_dfg(level, [u_max](double) { return u_max; }, steady);
   BenchmarkResult result = bench_support::make_result("dfg-2d1", level);
   result.seconds.mesh = dfg.mesh_seconds;
   const StepReport step = dfg.solver.solve_steady();
@@ -211,7 +214,7 @@ UnsteadyRun run_unsteady(DfgSetup& dfg, BenchmarkResult& result, const Benchmark
 BenchmarkResult run_dfg_2d2(const BenchmarkOptions& options) {
   const int level = bench_support::level_or(options, 0, 0, 3, "dfg-2d2");
   const auto start = Clock::now();
-  DfgSetup dfg = make_dfg(level, [](double) { return 1.5; }, options.linearization);
+  DfgSetup dfg = make_dfg(level, [](double) { return 1.5; }, options);
   BenchmarkResult result = bench_support::make_result("dfg-2d2", level);
   result.seconds.mesh = dfg.mesh_seconds;
   const double end_time = options.end_time > 0 ? options.end_time : 8.0;
@@ -254,7 +257,7 @@ BenchmarkResult run_dfg_2d2(const BenchmarkOptions& options) {
 BenchmarkResult run_dfg_2d3(const BenchmarkOptions& options) {
   const int level = bench_support::level_or(options, 0, 0, 3, "dfg-2d3");
   const auto start = Clock::now();
-  DfgSetup dfg = make_dfg(level, [](double t) { return 1.5 * std::sin(M_PI * t / 8); }, options.linearization);
+  DfgSetup dfg = make_dfg(level, [](double t) { return 1.5 * std::sin(M_PI * t / 8); }, options);
   BenchmarkResult result = bench_support::make_result("dfg-2d3", level);
   result.seconds.mesh = dfg.mesh_seconds;
   const double end_time = options.end_time > 0 ? options.end_time : 8.0;

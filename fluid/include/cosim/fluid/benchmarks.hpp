@@ -39,6 +39,7 @@ struct BenchmarkResult {
   int level = 0;
   int dofs = 0;                 ///< of the finest (reported) mesh
   int newton_iterations = 0;    ///< linear solves of the reported run (all time steps for unsteady cases)
+  int krylov_iterations = 0;    ///< Krylov iterations summed over those solves (0 for direct solves)
   int time_steps = 0;           ///< 0 for steady cases
   std::vector<BenchmarkQuantity> quantities;
   BenchmarkSeconds seconds;
@@ -52,6 +53,8 @@ using FrameObserver = std::function<void(const NavierStokesSolver&, const std::v
 struct BenchmarkOptions {
   int level = -1;                        ///< −1: the benchmark's default level
   Linearization linearization = Linearization::Newton;
+  /// The DFG cases' linear solver (the others always use UMFPACK); Petsc* kinds: every rank runs the case.
+  LinearSolverKind linear_solver = LinearSolverKind::Umfpack;
   double end_time = -1;                  ///< unsteady cases: override the end time (s); −1: the benchmark's
   double time_step = -1;                 ///< unsteady cases: override Δt (s); −1: the benchmark's
   FrameObserver observer;

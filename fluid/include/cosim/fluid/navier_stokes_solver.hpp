@@ -56,9 +56,21 @@ struct FactorizationReuse {
   double max_time_coefficient_change = 0.01;
 };
 
+/// Who solves the linear systems (each Newton iteration's, or the one Oseen solve of a step).
+enum class LinearSolverKind {
+  Umfpack,          ///< serial sparse LU (SuiteSparse), with `reuse` (the default)
+  PetscMumps,       ///< parallel LU over the MPI ranks (MUMPS through PETSc): UMFPACK's answer to round-off
+  PetscFieldSplit,  ///< FGMRES + Schur-complement field split with BoomerAMG (fluid/src/petsc_system_solver.hpp)
+};
+
 struct SolverOptions {
   Linearization linearization = Linearization::Newton;
   FactorizationReuse reuse;
+  /// The Petsc* kinds need a build with PETSc (built_with_petsc(), distributed_linear_algebra.hpp) and a live
+  /// DistributedSession; every MPI rank then runs the same solver on the same inputs (replicated model).
+  LinearSolverKind linear_solver = LinearSolverKind::Umfpack;
+  /// PetscFieldSplit's stop on the true relative residual ‖b − A x‖₂/‖b‖₂ of each linear solve.
+  double iterative_relative_tolerance = 1e-10;
   int max_newton_iterations = 20;
   double absolute_tolerance = 1e-10;  ///< on ‖R‖₂ of the free rows (momentum in N/m, continuity in m²/s)
   double relative_tolerance = 1e-12;  ///< on ‖R‖₂ / ‖R₀‖₂
