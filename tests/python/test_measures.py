@@ -433,32 +433,45 @@ class AnalyzeCommand(unittest.TestCase):
 
 
 
+DEM_ENERGY_COLUMNS = ("kinetic_translational", "kinetic_rotational", "elastic", "tangential_spring",
+                      "normal_damping", "tangential_damping", "sliding", "wall_work", "contact_model_work", "residual")
+FLUID_ENERGY_COLUMNS = ("fluid_load_work", "fluid_kinetic", "viscous_dissipation", "fluid_gravity_work")
+
+
+def analyze_energy_of_a_tapped_run(d, shares, columns):
+    """Pulses at 10 and 30 ms (period 20 ms) in a run to 50 ms: the intervals "before", "tap 1", "tap 2". The walls
+    supply 50 J/m per s from the first pulse on; each line of `shares` (column name: fraction of the wall work)
+    grows with it, the potential energy by 0.1 of it, every other column stays 0. Runs `tools/analyze energy` on
+    the file and returns (the completed process, the output folder)."""
+    import subprocess
+    import h5py
+    t = np.linspace(0.0, 0.05, 501)
+    write_tapped_run(d / "run.h5", t, t, 0.1, 1e-3, 0.01, 0.02)
+    wall = 50.0 * np.clip(t - 0.01, 0.0, None)
+    with h5py.File(d / "run.h5", "a") as f:
+        del f["/series/potential_energy"]
+        f["/series/potential_energy"] = 0.25 + 0.1 * wall
+        lines = {name: share * wall for name, share in shares.items()}
+        lines["wall_work"] = wall
+        f["/series/energy"] = np.column_stack([lines.get(name, np.zeros_like(t)) for name in columns])
+        f["/series"].attrs["energy_columns"] = ",".join(columns)
+    tool = Path(__file__).resolve().parents[2] / "tools" / "analyze"
+    done = subprocess.run(["/usr/bin/python3", str(tool), "energy", str(d / "run.h5"), "--label", "r",
+                           "--out", str(d / "out")], capture_output=True, text=True, timeout=100)
+    return done, d / "out"
+
+
 class EnergyCommand(unittest.TestCase):
     def test_where_each_taps_energy_went_as_fractions_of_the_wall_work(self):
-        # Pulses at 10 and 30 ms (period 20 ms) in a run to 50 ms: the intervals "before", "tap 1", "tap 2". The
-        # walls supply 50 J/m per s from the first pulse on; normal damping takes 0.6 of it, sliding 0.3, the
-        # potential energy rises by 0.1 of it, the contact law creates nothing, the residual is 0: so the fractions
-        # are exactly 0.6, 0.3, 0.1 in each tap and the lines balance.
+        # Normal damping takes 0.6 of the walls' work, sliding 0.3, the potential energy rises by 0.1 of it, the
+        # contact law creates nothing, the residual is 0: so the fractions are exactly 0.6, 0.3, 0.1 in each tap
+        # and the lines balance.
         import subprocess
         import tempfile
-        import h5py
         with tempfile.TemporaryDirectory() as d:
             d = Path(d)
-            t = np.linspace(0.0, 0.05, 501)
-            write_tapped_run(d / "run.h5", t, t, 0.1, 1e-3, 0.01, 0.02)
-            wall = 50.0 * np.clip(t - 0.01, 0.0, None)
-            with h5py.File(d / "run.h5", "a") as f:
-                del f["/series/potential_energy"]
-                f["/series/potential_energy"] = 0.25 + 0.1 * wall
-                lines = {"wall_work": wall, "normal_damping": 0.6 * wall, "sliding": 0.3 * wall}
-                names = ("kinetic_translational", "kinetic_rotational", "elastic", "tangential_spring",
-                         "normal_damping", "tangential_damping", "sliding", "wall_work", "contact_model_work",
-                         "residual")
-                f["/series/energy"] = np.column_stack([lines.get(name, np.zeros_like(t)) for name in names])
-                f["/series"].attrs["energy_columns"] = ",".join(names)
-            tool = Path(__file__).resolve().parents[2] / "tools" / "analyze"
-            done = subprocess.run(["/usr/bin/python3", str(tool), "energy", str(d / "run.h5"), "--label", "r",
-                                   "--out", str(d / "out")], capture_output=True, text=True, timeout=100)
+            done, out = analyze_energy_of_a_tapped_run(d, {"normal_damping": 0.6, "sliding": 0.3},
+                                                       DEM_ENERGY_COLUMNS)
             self.assertEqual(done.returncode, 0, done.stderr)
             intervals = json.loads(done.stdout)["r"]["intervals"]
             self.assertEqual([i["interval"] for i in intervals], ["before", "tap 1", "tap 2"])
@@ -470,42 +483,27 @@ class EnergyCommand(unittest.TestCase):
                                    ("potential_energy", 0.1), ("energy_tangential_damping", 0.0),
                                    ("energy_residual", 0.0)):
                     self.assertAlmostEqual(share[key], value, places=12)
-            self.assertTrue((d / "out" / "energy.png").exists())
-            with (d / "out" / "energy.csv").open() as f:
+            self.assertTrue((out / "energy.png").exists())
+            with (out / "energy.csv").open() as f:
                 self.assertEqual(len(list(csv.DictReader(f))), 3 * 11)   # intervals × lines
             # A run file without the budget: a clear error naming it, exit 1
+            t = np.linspace(0.0, 0.05, 501)
             write_tapped_run(d / "old.h5", t, t, 0.1, 1e-3, 0.01, 0.02)
+            tool = Path(__file__).resolve().parents[2] / "tools" / "analyze"
             old = subprocess.run(["/usr/bin/python3", str(tool), "energy", str(d / "old.h5"), "--out", str(d / "o2")],
                                  capture_output=True, text=True, timeout=100)
             self.assertEqual(old.returncode, 1)
             self.assertIn("old.h5: no energy budget", old.stderr)
 
     def test_a_coupled_runs_fluid_lines(self):
-        # As above, with a fluid: of the walls' work the particles hand 0.3 to the fluid (fluid-load work −0.3),
-        # damping takes 0.4, sliding 0.2, the potential energy rises by 0.1 (0.4 + 0.2 + 0.1 = 1 − 0.3); the fluid
+        # With a fluid: of the walls' work the particles hand 0.3 to the fluid (fluid-load work −0.3), damping
+        # takes 0.4, sliding 0.2, the potential energy rises by 0.1 (0.4 + 0.2 + 0.1 = 1 − 0.3); the fluid
         # dissipates 0.25 of it and keeps 0.05 as kinetic energy. Those fractions come back exactly in each tap.
-        import subprocess
         import tempfile
-        import h5py
         with tempfile.TemporaryDirectory() as d:
-            d = Path(d)
-            t = np.linspace(0.0, 0.05, 501)
-            write_tapped_run(d / "run.h5", t, t, 0.1, 1e-3, 0.01, 0.02)
-            wall = 50.0 * np.clip(t - 0.01, 0.0, None)
-            with h5py.File(d / "run.h5", "a") as f:
-                del f["/series/potential_energy"]
-                f["/series/potential_energy"] = 0.25 + 0.1 * wall
-                lines = {"wall_work": wall, "normal_damping": 0.4 * wall, "sliding": 0.2 * wall,
-                         "fluid_load_work": -0.3 * wall, "viscous_dissipation": 0.25 * wall,
-                         "fluid_kinetic": 0.05 * wall}
-                names = ("kinetic_translational", "kinetic_rotational", "elastic", "tangential_spring",
-                         "normal_damping", "tangential_damping", "sliding", "wall_work", "contact_model_work",
-                         "residual", "fluid_load_work", "fluid_kinetic", "viscous_dissipation", "fluid_gravity_work")
-                f["/series/energy"] = np.column_stack([lines.get(name, np.zeros_like(t)) for name in names])
-                f["/series"].attrs["energy_columns"] = ",".join(names)
-            tool = Path(__file__).resolve().parents[2] / "tools" / "analyze"
-            done = subprocess.run(["/usr/bin/python3", str(tool), "energy", str(d / "run.h5"), "--label", "r",
-                                   "--out", str(d / "out")], capture_output=True, text=True, timeout=100)
+            shares = {"normal_damping": 0.4, "sliding": 0.2, "fluid_load_work": -0.3, "viscous_dissipation": 0.25,
+                      "fluid_kinetic": 0.05}
+            done, out = analyze_energy_of_a_tapped_run(Path(d), shares, DEM_ENERGY_COLUMNS + FLUID_ENERGY_COLUMNS)
             self.assertEqual(done.returncode, 0, done.stderr)
             intervals = json.loads(done.stdout)["r"]["intervals"]
             for i in intervals[1:]:
@@ -515,8 +513,8 @@ class EnergyCommand(unittest.TestCase):
                                    ("energy_fluid_kinetic", 0.05), ("energy_fluid_gravity_work", 0.0),
                                    ("energy_residual", 0.0)):
                     self.assertAlmostEqual(share[key], value, places=12)
-            self.assertTrue((d / "out" / "energy.png").exists())
-            with (d / "out" / "energy.csv").open() as f:
+            self.assertTrue((out / "energy.png").exists())
+            with (out / "energy.csv").open() as f:
                 self.assertEqual(len(list(csv.DictReader(f))), 3 * 15)   # intervals × lines
 
 if __name__ == "__main__":
