@@ -106,10 +106,10 @@ TEST(DistributedSolves, FieldSplitIterationsStayBoundedUnderRefinement) {
 }  // namespace cosim::fluid
 
 int main(int argc, char** argv) {
-  cosim::fluid::DistributedSession session(argc, argv);
+  cosim::fluid::DistributedSession mpi(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
   // Only rank 0 prints GoogleTest's report; every rank runs every test (the solves are collective).
-  if (session.rank() != 0) {
+  if (mpi.rank() != 0) {
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
   }
